@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.16)
+# C is needed: Debian's VTK pulls in MPI::MPI_C.
+project(wvc VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(WVC_BUILD_TESTS "Build the test suite" ON)
+option(WVC_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+add_compile_options(-Wall -Wextra)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(WvcDependencies)
+include(WvcTesting)
+
+# Libraries, lowest first. Who may use whom: docs/ARCHITECTURE.md.
+add_subdirectory(core)
+add_subdirectory(study)
+add_subdirectory(phantom)
+add_subdirectory(remote)
+add_subdirectory(rendering)
+add_subdirectory(widgets)
+add_subdirectory(app)
+add_subdirectory(bench)
+if(WVC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

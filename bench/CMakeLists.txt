@@ -1,0 +1,8 @@
+# bench/: one sub-folder per program or test area, each with its own CMakeLists.txt.
+file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT children)
+foreach(child IN LISTS children)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
+    add_subdirectory(${child})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+# remote/client: (owned by its issue; empty until written)

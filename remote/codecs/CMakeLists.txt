@@ -1,0 +1,1 @@
+# remote/codecs: (owned by its issue; empty until written)

@@ -1,0 +1,1 @@
+# remote/protocol: (owned by its issue; empty until written)

@@ -1,0 +1,1 @@
+# remote/server: (owned by its issue; empty until written)

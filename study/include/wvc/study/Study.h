@@ -1,0 +1,49 @@
+#pragma once
+/// @file Study.h
+/// @brief A prepared study in memory: what preparation produces and what rendering and the
+/// server consume. On disk it is the study folder (StudyFolder.h).
+
+#include <vtkImageData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace wvc {
+
+/// @brief One camera position on the centerline (one row of centerline.csv).
+struct CenterlinePoint {
+    std::array<double, 3> ijk{};  ///< voxel indices (float), file voxel order
+    std::array<double, 3> xyzMm{}; ///< origin + ijk * spacing
+    double radiusMm = 0.0;         ///< distance to the lumen wall there
+};
+
+/// @brief Scalar facts of a study, mirrored in study.json.
+struct StudyInfo {
+    std::array<int, 3> dims{};
+    std::array<double, 3> spacingMm{};
+    std::array<double, 3> originMm{};
+    double centerlineLengthMm = 0.0;
+    int cameraCount = 0;
+    long long lumenVoxels = 0;
+    int segments = 0; ///< colon pieces joined into the centerline
+    std::map<std::string, double> timingsS; ///< load, segment, distance, centerline, surface
+    std::string source; ///< the input the study was prepared from
+};
+
+/// @brief A prepared study. All volumes share one grid (the input's): world = origin +
+/// index * spacing, no direction matrix.
+struct Study {
+    vtkSmartPointer<vtkImageData> ct;        ///< VTK_SHORT, Hounsfield units
+    vtkSmartPointer<vtkImageData> lumen;     ///< VTK_UNSIGNED_CHAR, 1 = colon lumen
+    vtkSmartPointer<vtkImageData> distance;  ///< VTK_UNSIGNED_CHAR, voxels to the wall, 0 outside
+    vtkSmartPointer<vtkPolyData> surface;    ///< colon.vtp, lumen boundary triangles, mm
+    vtkSmartPointer<vtkPolyData> centerline; ///< centerline.vtp, one polyline, mm
+    std::vector<CenterlinePoint> path;       ///< camera positions, rectum first
+    StudyInfo info;
+};
+
+} // namespace wvc
