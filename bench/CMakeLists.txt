@@ -1,8 +1,12 @@
-# bench/: one sub-folder per program or test area, each with its own CMakeLists.txt.
-file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT children)
-foreach(child IN LISTS children)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
-    add_subdirectory(${child})
+# bench/: wvc-bench, one executable; each *Bench.cxx registers a subcommand (BenchRegistry.h).
+# Benchmarks print figures measured side by side in one run; they are not tests.
+file(GLOB WVC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cxx)
+add_executable(wvc-bench ${WVC_BENCH_SOURCES})
+target_include_directories(wvc-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Link every library that exists; a bench file uses what it needs.
+foreach(lib wvc_study wvc_phantom wvc_rendering wvc_codecs wvc_protocol wvc_client wvc_server)
+  if(TARGET ${lib})
+    target_link_libraries(wvc-bench PRIVATE ${lib})
   endif()
 endforeach()
+target_link_libraries(wvc-bench PRIVATE wvc_core nlohmann_json::nlohmann_json Threads::Threads)

@@ -14,7 +14,9 @@ namespace wvc {
 namespace {
 std::atomic<unsigned> gCounter{0};
 
-std::string errnoText() { return std::strerror(errno); }
+std::string errnoText() {
+    return std::strerror(errno);
+}
 
 void syncAndClose(int fd, const std::string& tmpPath) {
     const bool ok = ::fsync(fd) == 0;

@@ -12,13 +12,13 @@ namespace wvc {
 class Error : public std::runtime_error {
 public:
     enum class Kind {
-        Input = 2,       ///< bad or unsupported input file, wrong arguments
-        NoColon = 3,     ///< input is a valid CT but no colon was found
-        Io = 4,          ///< a file could not be read or written
-        Protocol = 5,    ///< a network peer broke the protocol or refused us
-        Rendering = 6,   ///< OpenGL / VTK could not render
-        Cancelled = 7,   ///< the user cancelled a long operation
-        Internal = 70    ///< a bug
+        Input = 2,     ///< bad or unsupported input file, wrong arguments
+        NoColon = 3,   ///< input is a valid CT but no colon was found
+        Io = 4,        ///< a file could not be read or written
+        Protocol = 5,  ///< a network peer broke the protocol or refused us
+        Rendering = 6, ///< OpenGL / VTK could not render
+        Cancelled = 7, ///< the user cancelled a long operation
+        Internal = 70  ///< a bug
     };
     Error(Kind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
     Kind kind() const noexcept { return kind_; }

@@ -38,7 +38,7 @@ public:
 
     FrameSize size() const { return size_; }
     ViewType mainView() const { return main_; }
-    int width() const { return mainSide_; }              ///< 480 or 240
+    int width() const { return mainSide_; }               ///< 480 or 240
     int height() const { return mainSide_ + smallSide_; } ///< 576 or 288
     int mainSide() const { return mainSide_; }
     int smallSide() const { return smallSide_; }

@@ -11,15 +11,15 @@ namespace wvc {
 /// look-around and zoom offsets (endoscopic) and orbit (overview). Plain data; equality is
 /// exact so a restored state reproduces the frame.
 struct NavigationState {
-    std::int32_t cameraIndex = 0;  ///< index into the centerline camera positions
-    std::int8_t direction = 1;     ///< +1 rectum to cecum, -1 back towards the rectum
-    bool flipped = false;          ///< viewing direction turned by 180 degrees
-    float yawDeg = 0.0f;           ///< endoscopic look-around, about the up axis
-    float pitchDeg = 0.0f;         ///< endoscopic look-around, about the right axis
-    float viewAngleDeg = 70.0f;    ///< endoscopic zoom (perspective view angle)
-    float orbitAzimuthDeg = 0.0f;  ///< overview camera orbit
+    std::int32_t cameraIndex = 0; ///< index into the centerline camera positions
+    std::int8_t direction = 1;    ///< +1 rectum to cecum, -1 back towards the rectum
+    bool flipped = false;         ///< viewing direction turned by 180 degrees
+    float yawDeg = 0.0f;          ///< endoscopic look-around, about the up axis
+    float pitchDeg = 0.0f;        ///< endoscopic look-around, about the right axis
+    float viewAngleDeg = 70.0f;   ///< endoscopic zoom (perspective view angle)
+    float orbitAzimuthDeg = 0.0f; ///< overview camera orbit
     float orbitElevationDeg = 0.0f;
-    float overviewZoom = 1.0f;     ///< overview dolly factor (>1 closer)
+    float overviewZoom = 1.0f; ///< overview dolly factor (>1 closer)
 
     bool operator==(const NavigationState& o) const {
         return cameraIndex == o.cameraIndex && direction == o.direction && flipped == o.flipped &&
@@ -36,7 +36,9 @@ constexpr float kMaxViewAngleDeg = 120.0f;
 constexpr float kMaxPitchDeg = 85.0f;
 /// Degrees of rotation per pixel of pen drag on a main view of `mainSide` pixels: a drag
 /// across the whole main view turns the view by 180 degrees.
-inline float degreesPerDragPixel(int mainSide) { return 180.0f / static_cast<float>(mainSide); }
+inline float degreesPerDragPixel(int mainSide) {
+    return 180.0f / static_cast<float>(mainSide);
+}
 
 /// One step along the centerline in the state's direction, clamped to [0, cameraCount-1].
 /// Returns false (state unchanged) at the end of the path.

@@ -16,7 +16,7 @@ namespace wvc {
 
 /// @brief One camera position on the centerline (one row of centerline.csv).
 struct CenterlinePoint {
-    std::array<double, 3> ijk{};  ///< voxel indices (float), file voxel order
+    std::array<double, 3> ijk{};   ///< voxel indices (float), file voxel order
     std::array<double, 3> xyzMm{}; ///< origin + ijk * spacing
     double radiusMm = 0.0;         ///< distance to the lumen wall there
 };
@@ -26,12 +26,16 @@ struct StudyInfo {
     std::array<int, 3> dims{};
     std::array<double, 3> spacingMm{};
     std::array<double, 3> originMm{};
+    /// Unit vectors of the i, j, k axes in patient LPS coordinates (x to the patient's left,
+    /// y posterior, z superior), i axis first. Identity for an axial scan stored head-up.
+    /// Anatomy-aware steps (rectum end, dependent side for fluid) use it; geometry does not.
+    std::array<double, 9> axesLps{1, 0, 0, 0, 1, 0, 0, 0, 1};
     double centerlineLengthMm = 0.0;
     int cameraCount = 0;
     long long lumenVoxels = 0;
-    int segments = 0; ///< colon pieces joined into the centerline
+    int segments = 0;                       ///< colon pieces joined into the centerline
     std::map<std::string, double> timingsS; ///< load, segment, distance, centerline, surface
-    std::string source; ///< the input the study was prepared from
+    std::string source;                     ///< the input the study was prepared from
 };
 
 /// @brief A prepared study. All volumes share one grid (the input's): world = origin +
