@@ -2,6 +2,7 @@
 /// @file RgbImage.h
 /// @brief A plain 8-bit RGB image, rows top to bottom; what views, frames and codecs exchange.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

@@ -36,6 +36,7 @@ struct StudyInfo {
     int segments = 0;                       ///< colon pieces joined into the centerline
     std::map<std::string, double> timingsS; ///< load, segment, distance, centerline, surface
     std::string source;                     ///< the input the study was prepared from
+    std::vector<std::string> notes;         ///< what preparation decided (study.json "notes")
 };
 
 /// @brief A prepared study. All volumes share one grid (the input's): world = origin +

@@ -1,0 +1,104 @@
+/// @file main.cxx
+/// @brief wvc-phantom: writes a synthetic CT colonography phantom (NIfTI), its true lumen
+/// mask and its ground truth JSON.
+
+#include "wvc/core/Error.h"
+#include "wvc/phantom/Phantom.h"
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+namespace {
+
+const char* const kUsage = "usage: wvc-phantom -o CT.nii.gz [--size full|medium|small] [--seed N]";
+
+struct Arguments {
+    std::string output;
+    wvc::PhantomOptions options;
+    bool help = false;
+};
+
+bool endsWith(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::uint32_t parseSeed(const std::string& text) {
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+    if (text.empty() || text[0] == '-' || *end != '\0' || errno != 0 || v > 0xffffffffull)
+        throw wvc::InputError("--seed needs a number from 0 to 4294967295, got '" + text + "'");
+    return static_cast<std::uint32_t>(v);
+}
+
+Arguments parseArguments(int argc, char** argv) {
+    Arguments a;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        const auto value = [&]() -> std::string {
+            if (i + 1 >= argc)
+                throw wvc::InputError(arg + " needs a value (" + kUsage + ")");
+            return argv[++i];
+        };
+        if (arg == "-h" || arg == "--help")
+            a.help = true;
+        else if (arg == "-o" || arg == "--output")
+            a.output = value();
+        else if (arg == "--size")
+            a.options.size = wvc::parsePhantomSize(value());
+        else if (arg == "--seed")
+            a.options.seed = parseSeed(value());
+        else
+            throw wvc::InputError("unknown argument '" + arg + "' (" + kUsage + ")");
+    }
+    if (!a.help && a.output.empty())
+        throw wvc::InputError(std::string("no output given (") + kUsage + ")");
+    return a;
+}
+
+int run(int argc, char** argv) {
+    const Arguments args = parseArguments(argc, argv);
+    if (args.help) {
+        std::cout << kUsage << "\n";
+        return 0;
+    }
+    if (!endsWith(args.output, ".nii") && !endsWith(args.output, ".nii.gz"))
+        throw wvc::InputError("output must end in .nii.gz or .nii: " + args.output);
+    const auto t0 = std::chrono::steady_clock::now();
+    const wvc::Phantom phantom = wvc::generatePhantom(args.options);
+    const auto t1 = std::chrono::steady_clock::now();
+    wvc::writePhantom(phantom, args.output);
+    const auto t2 = std::chrono::steady_clock::now();
+    const auto& t = phantom.truth;
+    const double gen = std::chrono::duration<double>(t1 - t0).count();
+    const double write = std::chrono::duration<double>(t2 - t1).count();
+    std::printf("wrote %s (%s phantom, seed %u, %dx%dx%d at %.1fx%.1fx%.1f mm, %.1f s + %.1f s "
+                "to write)\n",
+                args.output.c_str(), t.size.c_str(), t.seed, t.dims[0], t.dims[1], t.dims[2],
+                t.spacingMm[0], t.spacingMm[1], t.spacingMm[2], gen, write);
+    std::printf("wrote %s (%zu centerline points, %zu polyps, %lld lumen voxels)\n",
+                wvc::phantomTruthPath(args.output).c_str(), t.centerlineMm.size(), t.polyps.size(),
+                t.lumenVoxels);
+    const std::string truth = wvc::phantomTruthPath(args.output);
+    const std::string stem = truth.substr(0, truth.size() - std::string(".truth.json").size());
+    std::printf("wrote %s.lumen.nii.gz (true lumen mask)\n", stem.c_str());
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const wvc::Error& e) {
+        std::cerr << "wvc-phantom: " << e.what() << "\n";
+        return e.exitCode();
+    } catch (const std::exception& e) {
+        std::cerr << "wvc-phantom: internal error: " << e.what() << "\n";
+        return 70;
+    }
+}

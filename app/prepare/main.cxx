@@ -1,0 +1,153 @@
+/// @file main.cxx
+/// @brief `wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S]`: prepares a CT colonography
+/// scan into a study folder. Needs no display. One line per stage on stdout; any failure is
+/// one line on stderr and the exit code of its kind (2 input, 3 no colon, 4 io).
+
+#include "wvc/core/Error.h"
+#include "wvc/study/StudyFolder.h"
+#include "wvc/study/StudyPreparation.h"
+
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+#include <vtkSmartPointer.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <new>
+#include <string>
+
+namespace {
+
+const char* const kUsage = "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S]";
+
+/// @brief Keeps VTK's own messages off the terminal: failures reach the user as exceptions.
+class QuietOutputWindow : public vtkOutputWindow {
+public:
+    static QuietOutputWindow* New();
+    vtkTypeMacro(QuietOutputWindow, vtkOutputWindow);
+    void DisplayText(const char*) override {}
+};
+vtkStandardNewMacro(QuietOutputWindow);
+
+/// @brief The parsed command line.
+struct Arguments {
+    std::string input, studyDir;
+    bool force = false;
+    double stepMm = 1.0;
+    bool help = false;
+};
+
+double parseStep(const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(v >= 0.1 && v <= 20.0))
+        throw wvc::InputError("--step-mm wants a number of millimetres from 0.1 to 20, not '" +
+                              text + "'");
+    return v;
+}
+
+Arguments parseArguments(int argc, char** argv) {
+    Arguments a;
+    for (int n = 1; n < argc; ++n) {
+        const std::string arg = argv[n];
+        const bool hasValue = n + 1 < argc;
+        if (arg == "-h" || arg == "--help") {
+            a.help = true;
+        } else if (arg == "--force") {
+            a.force = true;
+        } else if (arg == "-o" || arg == "--output") {
+            if (!hasValue)
+                throw wvc::InputError("-o needs a study folder; " + std::string(kUsage));
+            a.studyDir = argv[++n];
+        } else if (arg == "--step-mm") {
+            if (!hasValue)
+                throw wvc::InputError("--step-mm needs a value; " + std::string(kUsage));
+            a.stepMm = parseStep(argv[++n]);
+        } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
+            throw wvc::InputError("unknown option '" + arg + "'; " + kUsage);
+        } else if (a.input.empty()) {
+            a.input = arg;
+        } else {
+            throw wvc::InputError("more than one input ('" + a.input + "', '" + arg + "'); " +
+                                  kUsage);
+        }
+    }
+    if (!a.help && (a.input.empty() || a.studyDir.empty()))
+        throw wvc::InputError(std::string(a.input.empty() ? "no input" : "no -o STUDY_DIR") + "; " +
+                              kUsage);
+    return a;
+}
+
+/// True (after saying so) when the study folder already holds a valid study of this input.
+bool reuseExisting(const Arguments& a) {
+    if (a.force || !wvc::StudyFolder::exists(a.studyDir))
+        return false;
+    wvc::Study existing;
+    try {
+        existing = wvc::StudyFolder::read(a.studyDir);
+    } catch (const wvc::Error& e) {
+        std::cout << "existing study in " << a.studyDir << " is unusable (" << e.what()
+                  << "); preparing it again" << std::endl;
+        return false;
+    }
+    if (existing.info.source != a.input)
+        throw wvc::InputError(a.studyDir + " holds a study of '" + existing.info.source +
+                              "', not of '" + a.input + "'; use --force to replace it");
+    std::cout << "reusing the study in " << a.studyDir << " (" << existing.info.cameraCount
+              << " cameras, " << existing.info.lumenVoxels
+              << " lumen voxels); use --force to prepare it again" << std::endl;
+    return true;
+}
+
+int run(const Arguments& a) {
+    if (reuseExisting(a))
+        return 0;
+    wvc::PreparationOptions options;
+    options.stepMm = a.stepMm;
+    options.onStageDone = [](const wvc::PreparationStageReport& r) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.2f", r.seconds);
+        std::cout << "[" << r.index << "/" << r.count << "] " << r.stage << ": " << seconds << " s"
+                  << (r.summary.empty() ? "" : ", ") << r.summary << std::endl;
+    };
+    wvc::Study study = wvc::prepareStudy(a.input, options);
+    const auto start = std::chrono::steady_clock::now();
+    wvc::StudyFolder::write(a.studyDir, study);
+    const double writeS =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.2f", writeS);
+    std::cout << "study written to " << a.studyDir << " in " << seconds << " s" << std::endl;
+    return 0;
+}
+
+int fail(const std::string& message, int code) {
+    std::string line = message;
+    for (auto& c : line)
+        if (c == '\n' || c == '\r')
+            c = ' ';
+    std::cerr << "wvc-prepare: " << line << std::endl;
+    return code;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    vtkOutputWindow::SetInstance(vtkSmartPointer<QuietOutputWindow>::New());
+    try {
+        const Arguments a = parseArguments(argc, argv);
+        if (a.help) {
+            std::cout << kUsage << "\n";
+            return 0;
+        }
+        return run(a);
+    } catch (const wvc::Error& e) {
+        return fail(e.what(), e.exitCode());
+    } catch (const std::bad_alloc&) {
+        return fail("out of memory while preparing the scan", 2);
+    } catch (const std::exception& e) {
+        return fail(std::string("internal error: ") + e.what(), 70);
+    }
+}

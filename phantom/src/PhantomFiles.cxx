@@ -1,0 +1,155 @@
+#include "wvc/phantom/Phantom.h"
+
+#include "PhantomNifti.h"
+
+#include "wvc/core/AtomicFile.h"
+#include "wvc/core/Error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+namespace wvc {
+
+namespace {
+
+using nlohmann::json;
+
+std::string baseName(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+std::string dirName(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+json truthToJson(const PhantomTruth& t, const std::string& ctFile, const std::string& lumenFile) {
+    json j;
+    j["format"] = "wvc-phantom-truth";
+    j["version"] = 1;
+    j["size"] = t.size;
+    j["seed"] = t.seed;
+    j["ct_file"] = ctFile;
+    j["lumen_file"] = lumenFile;
+    j["dims"] = t.dims;
+    j["spacing_mm"] = t.spacingMm;
+    j["origin_mm"] = t.originMm;
+    j["axes"] = "LPS identity: i -> left (+x), j -> posterior (+y), k -> superior (+z)";
+    j["lumen_voxels"] = t.lumenVoxels;
+    j["centerline_mm"] = t.centerlineMm;
+    j["centerline_ijk"] = t.centerlineIjk;
+    j["radii_mm"] = t.radiiMm;
+    j["polyps"] = json::array();
+    for (const PhantomPolyp& p : t.polyps)
+        j["polyps"].push_back({{"segment", p.segment},
+                               {"center_mm", p.centerMm},
+                               {"center_ijk", p.centerIjk},
+                               {"diameter_mm", p.diameterMm}});
+    j["segments"] = json::array();
+    for (const PhantomSegment& s : t.segments)
+        j["segments"].push_back(
+            {{"name", s.name}, {"first_index", s.firstIndex}, {"last_index", s.lastIndex}});
+    j["fluid_pools"] = json::array();
+    for (const PhantomFluidPool& f : t.fluidPools)
+        j["fluid_pools"].push_back({{"segment", f.segment},
+                                    {"first_index", f.firstIndex},
+                                    {"last_index", f.lastIndex},
+                                    {"fill_fraction", f.fillFraction}});
+    j["small_bowel_pockets"] = json::array();
+    for (const PhantomGasPocket& g : t.smallBowelPockets)
+        j["small_bowel_pockets"].push_back({{"center_mm", g.centerMm}, {"radius_mm", g.radiusMm}});
+    return j;
+}
+
+void readLists(const json& j, PhantomTruth& t) {
+    j.at("centerline_mm").get_to(t.centerlineMm);
+    j.at("centerline_ijk").get_to(t.centerlineIjk);
+    j.at("radii_mm").get_to(t.radiiMm);
+    for (const json& p : j.value("polyps", json::array()))
+        t.polyps.push_back(
+            {p.at("segment").get<std::string>(), p.at("center_mm").get<std::array<double, 3>>(),
+             p.at("center_ijk").get<std::array<double, 3>>(), p.at("diameter_mm").get<double>()});
+    for (const json& s : j.value("segments", json::array()))
+        t.segments.push_back({s.at("name").get<std::string>(), s.at("first_index").get<int>(),
+                              s.at("last_index").get<int>()});
+    for (const json& f : j.value("fluid_pools", json::array()))
+        t.fluidPools.push_back({f.at("segment").get<std::string>(), f.at("first_index").get<int>(),
+                                f.at("last_index").get<int>(),
+                                f.at("fill_fraction").get<double>()});
+    for (const json& g : j.value("small_bowel_pockets", json::array()))
+        t.smallBowelPockets.push_back(
+            {g.at("center_mm").get<std::array<double, 3>>(), g.at("radius_mm").get<double>()});
+}
+
+PhantomTruth truthFromJson(const json& j) {
+    if (j.value("format", std::string()) != "wvc-phantom-truth")
+        throw InputError("not a wvc phantom truth file (format is not wvc-phantom-truth)");
+    PhantomTruth t;
+    j.at("dims").get_to(t.dims);
+    j.at("spacing_mm").get_to(t.spacingMm);
+    j.at("origin_mm").get_to(t.originMm);
+    t.lumenVoxels = j.at("lumen_voxels").get<long long>();
+    t.size = j.value("size", std::string());
+    t.seed = j.value("seed", 0u);
+    readLists(j, t);
+    if (t.centerlineMm.size() != t.centerlineIjk.size() ||
+        t.centerlineMm.size() != t.radiiMm.size())
+        throw InputError("phantom truth: centerline arrays differ in length");
+    return t;
+}
+
+void checkLumenGrid(const PhantomTruth& t, vtkImageData* lumen, const std::string& path) {
+    int dims[3];
+    lumen->GetDimensions(dims);
+    if (dims[0] != t.dims[0] || dims[1] != t.dims[1] || dims[2] != t.dims[2] ||
+        lumen->GetScalarType() != VTK_UNSIGNED_CHAR)
+        throw InputError("lumen mask " + path + " does not match the truth's grid");
+}
+
+} // namespace
+
+std::string phantomTruthPath(const std::string& ctPath) {
+    return PhantomNifti::stem(ctPath) + ".truth.json";
+}
+
+void writePhantom(const Phantom& phantom, const std::string& ctPath) {
+    if (!PhantomNifti::hasNiftiExtension(ctPath))
+        throw InputError("phantom output must end in .nii.gz or .nii: " + ctPath);
+    if (!phantom.ct || !phantom.truth.trueLumen)
+        throw InputError("phantom has no CT or no lumen mask to write");
+    const std::string stem = PhantomNifti::stem(ctPath);
+    const std::string lumenPath = stem + ".lumen.nii.gz";
+    PhantomNifti::write(phantom.ct, ctPath);
+    PhantomNifti::write(phantom.truth.trueLumen, lumenPath);
+    const json j = truthToJson(phantom.truth, baseName(ctPath), baseName(lumenPath));
+    writeFileAtomically(stem + ".truth.json", j.dump(1) + "\n");
+}
+
+PhantomTruth readPhantomTruth(const std::string& truthJsonPath) {
+    std::ifstream in(truthJsonPath);
+    if (!in)
+        throw IoError("cannot read " + truthJsonPath);
+    json j;
+    try {
+        in >> j;
+    } catch (const json::exception& e) {
+        throw InputError("phantom truth " + truthJsonPath + " is not valid JSON: " + e.what());
+    }
+    PhantomTruth t;
+    std::string lumenFile;
+    try {
+        t = truthFromJson(j);
+        lumenFile = j.at("lumen_file").get<std::string>();
+    } catch (const json::exception& e) {
+        throw InputError("phantom truth " + truthJsonPath + " is malformed: " + e.what());
+    }
+    const std::string lumenPath = dirName(truthJsonPath) + lumenFile;
+    t.trueLumen = PhantomNifti::read(lumenPath);
+    checkLumenGrid(t, t.trueLumen, lumenPath);
+    return t;
+}
+
+} // namespace wvc

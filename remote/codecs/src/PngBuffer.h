@@ -1,0 +1,31 @@
+#pragma once
+/// @file PngBuffer.h
+/// @brief PNG encoding and bounded decoding in memory with libpng (private to codecs).
+
+#include <cstddef> // before RgbImage.h, which uses size_t without it
+
+#include "wvc/core/RgbImage.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace wvc::codecs {
+
+/// Encodes a 24-bit RGB PNG at zlib `level` (0..9). Throws Error(Internal) if libpng fails.
+std::vector<std::uint8_t> encodePngRgb(const RgbImage& image, int level);
+/// Encodes width*height palette indices with `palette` (1..256 entries) as an 8-bit palette
+/// PNG.
+std::vector<std::uint8_t> encodePngPalette(const std::uint8_t* indices, int width, int height,
+                                           const std::vector<std::array<std::uint8_t, 3>>& palette,
+                                           int level);
+
+/// Reads the size of a PNG without decoding it. Returns false when the bytes are not a PNG.
+bool readPngSize(const std::uint8_t* data, std::size_t size, int& width, int& height);
+/// Decodes any PNG into RGB8 after checking that its size is expectedWidth x expectedHeight.
+/// Throws ProtocolError on bad data or another size.
+RgbImage decodePngRgb(const std::uint8_t* data, std::size_t size, int expectedWidth,
+                      int expectedHeight);
+
+} // namespace wvc::codecs

@@ -1,0 +1,47 @@
+#pragma once
+/// @file ServerConfig.h
+/// @brief Everything a StreamServer is started with: address, token, TLS files, the study's
+/// summary sent in Welcome, and the hard limits that keep hostile clients bounded.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace wvc {
+
+/// @brief The study facts a Welcome carries (the server itself only sees a FrameSource).
+struct StudySummary {
+    std::string name;
+    std::array<std::int32_t, 3> dims{};
+    std::array<float, 3> spacingMm{};
+    float centerlineLengthMm = 0.0f;
+};
+
+/// @brief Hard limits per connection and per client (docs/PROTOCOL.md, "Limits").
+struct ServerLimits {
+    int handshakeTimeoutMs = 5000;   ///< hello, and the command channel after Welcome
+    int idleTimeoutMs = 120000;      ///< a connection silent this long is closed
+    int maxClients = 64;             ///< sessions at once
+    int maxQueuedCommands = 256;     ///< commands waiting for the command thread, per client
+    int maxMessagesPerSecond = 1000; ///< per connection
+    std::int64_t sendQueueBytes = 8 << 20; ///< unsent bytes above which rendering pauses
+    int maxPendingFrames = 2048;     ///< planned, unrendered frames per client
+    int historyFrames = 4096;        ///< frame states remembered for Pause, per client
+};
+
+/// @brief How to run a StreamServer.
+struct ServerConfig {
+    std::string listenAddress = "127.0.0.1"; ///< never 0.0.0.0 unless asked for
+    std::uint16_t port = 0;                  ///< 0 picks a free port
+    std::string token;                       ///< empty: a random token per start
+    std::string tlsCertPath;                 ///< PEM; with tlsKeyPath switches to TLS
+    std::string tlsKeyPath;                  ///< PEM private key (RSA or EC)
+    std::string serverName = "wvc-server";
+    StudySummary study;
+    ServerLimits limits;
+    /// One line per event (connections, refusals with reasons, closes). Default: stderr.
+    std::function<void(const std::string&)> log;
+};
+
+} // namespace wvc

@@ -1,0 +1,44 @@
+#pragma once
+/// @file StreamServer.h
+/// @brief The remote rendering server (paper section 2): one listening port for both
+/// channels of every client, per-client sessions, a command thread, and the shared render
+/// worker scheduled round-robin. Lives on the thread that creates it (the network thread).
+
+#include "wvc/server/RenderWorker.h"
+#include "wvc/server/ServerConfig.h"
+
+#include <QObject>
+
+#include <memory>
+#include <string>
+
+namespace wvc {
+
+class StreamServerCore;
+
+/// @brief Serves a study to handheld clients over the wvc protocol (docs/PROTOCOL.md).
+class StreamServer : public QObject {
+public:
+    /// `worker` must outlive the server.
+    StreamServer(ServerConfig config, RenderWorker& worker, QObject* parent = nullptr);
+    ~StreamServer() override;
+
+    /// Starts listening; throws InputError (bad address, TLS files) or IoError (bind).
+    void start();
+    /// Refuses every client with "shutting down" and stops listening.
+    void stop();
+
+    std::string address() const; ///< the bound address, e.g. "127.0.0.1"
+    std::uint16_t port() const;  ///< the bound port (the real one when 0 was asked for)
+    const std::string& token() const;
+    bool tls() const;
+    /// `listening on ADDR:PORT token T`
+    std::string readyLine() const;
+    /// Sessions with a rendering channel right now.
+    int clientCount() const;
+
+private:
+    std::unique_ptr<StreamServerCore> core_;
+};
+
+} // namespace wvc

@@ -1,0 +1,42 @@
+#pragma once
+/// @file CommandPlanner.h
+/// @brief Private: turns one command into a session's ordered jobs (paper sections 4 and 5):
+/// series along the centerline, rollback on pause, intermediate drag frames, auto size.
+/// Pure logic on SessionState; the caller holds the session's lock.
+
+#include "ClientSession.h"
+
+namespace wvc {
+
+/// @brief Plans the frames and results of commands for one session.
+class CommandPlanner {
+public:
+    CommandPlanner(int cameraCount, int maxPendingFrames)
+        : cameraCount_(cameraCount), maxPendingFrames_(maxPendingFrames) {}
+
+    /// Appends the jobs of `command` to `s.jobs` and updates the planned state/settings.
+    void plan(SessionState& s, const protocol::Command& command) const;
+
+private:
+    void planPlay(SessionState& s, const protocol::Command& c) const;
+    void planPause(SessionState& s, const protocol::Command& c) const;
+    void planDrag(SessionState& s, const protocol::Command& c) const;
+    void planStill(SessionState& s, const protocol::Command& c) const;
+    bool applySetting(SessionState& s, const protocol::Command& c) const;
+    bool reserveFrames(SessionState& s, const protocol::Command& c, std::size_t count) const;
+
+    /// A render job for the planned state with the session's settings.
+    FrameJob renderJob(const SessionState& s, const protocol::Command& c, bool still) const;
+    void pushFrames(SessionState& s, std::vector<FrameJob> frames, std::uint32_t seriesId) const;
+    void pushDone(SessionState& s, const protocol::Command& c,
+                  protocol::CommandStatus status) const;
+    void pushError(SessionState& s, const protocol::Command& c, protocol::ErrorCode code,
+                   const std::string& text) const;
+    void changeState(SessionState& s) const { s.plannedStateId = s.nextStateId++; }
+    bool atEnd(const NavigationState& state) const;
+
+    int cameraCount_;
+    int maxPendingFrames_;
+};
+
+} // namespace wvc

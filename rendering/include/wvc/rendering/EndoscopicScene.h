@@ -1,0 +1,59 @@
+#pragma once
+/// @file EndoscopicScene.h
+/// @brief The endoscopic view: CT volume through the distance-field mapper (or VTK's stock GPU
+/// mapper for comparison) plus the centerline polyline, in one vtkRenderer.
+
+#include "wvc/core/NavigationState.h"
+#include "wvc/rendering/EndoscopicCamera.h"
+#include "wvc/study/Study.h"
+
+#include <vtkSmartPointer.h>
+
+class vtkActor;
+class vtkRenderer;
+class vtkVolume;
+class vtkVolumeMapper;
+
+namespace wvc {
+
+class DistanceFieldRayCastMapper;
+
+/// @brief The endoscopic view: the study's CT volume through the distance-field mapper (or
+/// VTK's stock GPU mapper for comparison), plus the centerline polyline, in one vtkRenderer.
+///
+/// Both mappers use ColonTransferFunction's property and the same sample distance (half the
+/// smallest voxel edge). The renderer has a black background and VTK's automatic headlight.
+class EndoscopicScene {
+public:
+    enum class MapperKind { Wvc, VtkStock };
+
+    /// Throws InputError when the study has no CT or no camera positions.
+    explicit EndoscopicScene(const Study& study, MapperKind kind = MapperKind::Wvc);
+    ~EndoscopicScene();
+    EndoscopicScene(const EndoscopicScene&) = delete;
+    EndoscopicScene& operator=(const EndoscopicScene&) = delete;
+
+    vtkRenderer* renderer() const;                    ///< add it to any vtkRenderWindow
+    void setNavigation(const NavigationState& state); ///< places the renderer's camera
+    void setSkipping(bool on);                        ///< Wvc mapper only
+    /// Polydata centerline in the same renderer (default off: the composer draws it as an
+    /// overlay vector).
+    void setCenterlineVisible(bool on);
+    CameraPose pose(const NavigationState& state) const;
+
+    MapperKind mapperKind() const { return kind_; }
+    vtkVolume* volume() const; ///< for tests and benchmarks
+    /// Places the camera at an explicit pose (tests).
+    void setPose(const CameraPose& pose);
+
+private:
+    MapperKind kind_;
+    EndoscopicCamera camera_;
+    vtkSmartPointer<vtkRenderer> renderer_;
+    vtkSmartPointer<vtkVolume> volume_;
+    vtkSmartPointer<vtkVolumeMapper> mapper_;
+    vtkSmartPointer<DistanceFieldRayCastMapper> wvcMapper_; ///< null for VtkStock
+    vtkSmartPointer<vtkActor> centerline_;
+};
+
+} // namespace wvc

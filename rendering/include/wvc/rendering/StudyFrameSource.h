@@ -1,0 +1,82 @@
+#pragma once
+/// @file StudyFrameSource.h
+/// @brief The frame composer (paper Fig. 3a, section 3): renders the six views of a study for
+/// a navigation state into one composed image plus a separate list of vector overlays.
+
+#include <cstddef> // before RgbImage.h, which uses size_t without it
+
+#include "wvc/core/FrameSource.h"
+#include "wvc/rendering/EndoscopicScene.h"
+#include "wvc/rendering/SliceViews.h"
+
+#include <memory>
+#include <vector>
+
+namespace wvc {
+
+class OverviewScene;
+class ViewCanvas;
+
+/// @brief Implements wvc::FrameSource for a study: the endoscopic view (EndoscopicScene), the
+/// cross-sectional, axial, coronal and sagittal slices (SliceViews) and the surface overview
+/// (OverviewScene), composed by FrameLayout; the image carries no overlay.
+///
+/// Overlays, in frame pixels, each clipped to its tile: the visible parts of the centerline in
+/// the endoscopic view (points ahead of the camera whose depth is not behind the z-buffer the
+/// mapper wrote, i.e. not hidden by the wall or a fold) and in the overview, a cross marker at
+/// the camera position in each slice and a dot marker in the overview.
+///
+/// The endoscopic and overview renderers share one offscreen render window (ViewCanvas), each
+/// on its tile as a viewport, so one OpenGL context and one copy of the volumes serve both
+/// frame sizes and single views. Create and call it on the thread that owns that context.
+class StudyFrameSource : public FrameSource {
+public:
+    using MapperKind = EndoscopicScene::MapperKind;
+
+    /// Throws InputError when the study lacks a CT, surface or camera positions.
+    explicit StudyFrameSource(const Study& study, MapperKind mapper = MapperKind::Wvc);
+    ~StudyFrameSource() override;
+    StudyFrameSource(const StudyFrameSource&) = delete;
+    StudyFrameSource& operator=(const StudyFrameSource&) = delete;
+
+    int cameraCount() const override;
+    ComposedFrame render(const NavigationState& state, FrameSize size, ViewType mainView) override;
+
+    /// One view alone as a `width` x `height` image (snapshots); overlays in its pixels.
+    ComposedFrame renderView(const NavigationState& state, ViewType view, int width, int height);
+
+    /// Distance-field skipping of the endoscopic mapper (on by default).
+    void setSkipping(bool on);
+    /// Window/level of the four slices (colon W1500/L-600 by default).
+    void setSlicePreset(WindowLevelPreset preset);
+
+    /// Sampling plane of a slice view for `state` at `width` x `height` (tests, workstation).
+    SlicePlane slicePlane(ViewType view, const NavigationState& state, int width,
+                          int height) const;
+    EndoscopicScene& endoscopic() { return *endoscopic_; }
+    OverviewScene& overview() { return *overview_; }
+    SliceViews& slices() { return slices_; }
+
+private:
+    struct Tile {
+        ViewType view;
+        OverlayClip rect;
+    };
+    ComposedFrame renderTiles(const NavigationState& state, int width, int height,
+                              const std::vector<Tile>& tiles);
+    void renderSceneTiles(const NavigationState& state, const std::vector<Tile>& tiles,
+                          ComposedFrame& frame);
+    void addEndoscopicCenterline(const Tile& tile, ComposedFrame& frame);
+    void addOverviewOverlays(const Tile& tile, ComposedFrame& frame) const;
+    void addSliceMarker(const SlicePlane& plane, const glm::dvec3& cameraMm, const Tile& tile,
+                        ComposedFrame& frame) const;
+
+    const Study& study_;
+    EndoscopicCamera camera_;
+    SliceViews slices_;
+    std::unique_ptr<EndoscopicScene> endoscopic_;
+    std::unique_ptr<OverviewScene> overview_;
+    std::unique_ptr<ViewCanvas> canvas_;
+};
+
+} // namespace wvc

@@ -1,0 +1,119 @@
+#include "wvc/rendering/EndoscopicScene.h"
+
+#include "wvc/core/Error.h"
+#include "wvc/rendering/ColonTransferFunction.h"
+#include "wvc/rendering/DistanceFieldRayCastMapper.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkImageData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include <algorithm>
+
+namespace wvc {
+
+namespace {
+
+constexpr double kStepFraction = 0.5; ///< sample distance / smallest voxel edge, both mappers
+
+std::vector<CenterlinePoint> checkedPath(const Study& study) {
+    if (!study.ct)
+        throw InputError("endoscopic view: the study has no CT volume");
+    if (study.path.empty())
+        throw InputError("endoscopic view: the study has no camera positions");
+    return study.path;
+}
+
+vtkSmartPointer<vtkVolumeMapper> makeStockMapper(vtkImageData* ct) {
+    auto mapper = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+    mapper->SetInputData(ct);
+    mapper->AutoAdjustSampleDistancesOff();
+    mapper->LockSampleDistanceToInputSpacingOff();
+    const double* s = ct->GetSpacing();
+    mapper->SetSampleDistance(kStepFraction * std::min({s[0], s[1], s[2]}));
+    mapper->UseJitteringOff();
+    return mapper;
+}
+
+vtkSmartPointer<vtkActor> makeCenterlineActor(vtkPolyData* line) {
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    if (line)
+        mapper->SetInputData(line);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.1, 1.0, 0.2);
+    actor->GetProperty()->SetLineWidth(3.0);
+    actor->GetProperty()->LightingOff();
+    actor->SetVisibility(false);
+    return actor;
+}
+
+} // namespace
+
+EndoscopicScene::EndoscopicScene(const Study& study, MapperKind kind)
+    : kind_(kind), camera_(checkedPath(study)) {
+    if (kind == MapperKind::Wvc) {
+        wvcMapper_ = vtkSmartPointer<DistanceFieldRayCastMapper>::New();
+        wvcMapper_->SetInputData(study.ct);
+        wvcMapper_->SetDistanceField(study.distance);
+        wvcMapper_->SetStepFraction(kStepFraction);
+        mapper_ = wvcMapper_;
+    } else {
+        mapper_ = makeStockMapper(study.ct);
+    }
+    volume_ = vtkSmartPointer<vtkVolume>::New();
+    volume_->SetMapper(mapper_);
+    volume_->SetProperty(ColonTransferFunction::makeProperty());
+    centerline_ = makeCenterlineActor(study.centerline);
+
+    renderer_ = vtkSmartPointer<vtkRenderer>::New();
+    renderer_->SetBackground(0.0, 0.0, 0.0);
+    renderer_->AddVolume(volume_);
+    renderer_->AddActor(centerline_);
+    setNavigation(NavigationState{});
+}
+
+EndoscopicScene::~EndoscopicScene() = default;
+
+vtkRenderer* EndoscopicScene::renderer() const {
+    return renderer_;
+}
+
+vtkVolume* EndoscopicScene::volume() const {
+    return volume_;
+}
+
+CameraPose EndoscopicScene::pose(const NavigationState& state) const {
+    return camera_.pose(state);
+}
+
+void EndoscopicScene::setPose(const CameraPose& p) {
+    vtkCamera* camera = renderer_->GetActiveCamera();
+    camera->SetPosition(p.eye.x, p.eye.y, p.eye.z);
+    camera->SetFocalPoint(p.focal.x, p.focal.y, p.focal.z);
+    camera->SetViewUp(p.up.x, p.up.y, p.up.z);
+    camera->SetViewAngle(p.viewAngleDeg);
+    camera->SetClippingRange(p.nearMm, p.farMm);
+}
+
+void EndoscopicScene::setNavigation(const NavigationState& state) {
+    setPose(pose(state));
+}
+
+void EndoscopicScene::setSkipping(bool on) {
+    if (wvcMapper_)
+        wvcMapper_->SetSkipping(on);
+}
+
+void EndoscopicScene::setCenterlineVisible(bool on) {
+    centerline_->SetVisibility(on);
+}
+
+} // namespace wvc

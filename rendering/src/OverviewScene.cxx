@@ -1,0 +1,168 @@
+#include "wvc/rendering/OverviewScene.h"
+
+#include "wvc/core/Error.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace wvc {
+
+namespace {
+constexpr double kViewAngleDeg = 30.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kSurfaceColor[3] = {0.92, 0.62, 0.52}; // flesh pink, like a colon cast
+constexpr double kBackground[3] = {0.0, 0.0, 0.0};
+
+glm::dvec3 pathPoint(const Study& s, size_t i) {
+    const auto& p = s.path[i].xyzMm;
+    return {p[0], p[1], p[2]};
+}
+} // namespace
+
+OverviewScene::OverviewScene(const Study& study)
+    : study_(study), axes_(PatientAxes::fromStudy(study.info)),
+      renderer_(vtkSmartPointer<vtkRenderer>::New()) {
+    if (!study.surface || study.surface->GetNumberOfCells() == 0)
+        throw InputError("overview: the study has no colon surface");
+    renderer_->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
+    renderer_->GetActiveCamera()->SetViewAngle(kViewAngleDeg);
+    buildSurface();
+    buildPolydataOverlays();
+    setNavigation(NavigationState{});
+}
+
+OverviewScene::~OverviewScene() = default;
+
+vtkRenderer* OverviewScene::renderer() const {
+    return renderer_;
+}
+
+void OverviewScene::buildSurface() {
+    vtkNew<vtkPolyDataMapper> mapper;
+    if (study_.surface->GetPointData()->GetNormals()) {
+        mapper->SetInputData(study_.surface);
+    } else {
+        vtkNew<vtkPolyDataNormals> normals;
+        normals->SetInputData(study_.surface);
+        normals->SplittingOff();
+        normals->ConsistencyOn();
+        normals->Update();
+        vtkNew<vtkPolyData> withNormals;
+        withNormals->ShallowCopy(normals->GetOutput());
+        mapper->SetInputData(withNormals);
+    }
+    mapper->ScalarVisibilityOff();
+    surface_ = vtkSmartPointer<vtkActor>::New();
+    surface_->SetMapper(mapper);
+    vtkProperty* prop = surface_->GetProperty();
+    prop->SetColor(kSurfaceColor[0], kSurfaceColor[1], kSurfaceColor[2]);
+    prop->SetAmbient(0.15);
+    prop->SetDiffuse(0.8);
+    prop->SetSpecular(0.25);
+    prop->SetSpecularPower(20.0);
+    renderer_->AddActor(surface_);
+    double b[6];
+    study_.surface->GetBounds(b);
+    centre_ = {0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5])};
+    radius_ = std::max(1.0, 0.5 * glm::length(glm::dvec3{b[1] - b[0], b[3] - b[2], b[5] - b[4]}));
+}
+
+void OverviewScene::buildPolydataOverlays() {
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> line;
+    line->InsertNextCell(static_cast<vtkIdType>(study_.path.size()));
+    for (size_t i = 0; i < study_.path.size(); ++i) {
+        const glm::dvec3 p = pathPoint(study_, i);
+        line->InsertCellPoint(pts->InsertNextPoint(p.x, p.y, p.z));
+    }
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(pts);
+    poly->SetLines(line);
+    vtkNew<vtkPolyDataMapper> lineMapper;
+    lineMapper->SetInputData(poly);
+    centerline_ = vtkSmartPointer<vtkActor>::New();
+    centerline_->SetMapper(lineMapper);
+    centerline_->GetProperty()->SetColor(1.0, 0.86, 0.0);
+    centerline_->GetProperty()->SetLineWidth(2.0);
+    centerline_->GetProperty()->LightingOff();
+    markerSource_ = vtkSmartPointer<vtkSphereSource>::New();
+    markerSource_->SetRadius(std::max(1.5, radius_ / 40.0));
+    vtkNew<vtkPolyDataMapper> markerMapper;
+    markerMapper->SetInputConnection(markerSource_->GetOutputPort());
+    marker_ = vtkSmartPointer<vtkActor>::New();
+    marker_->SetMapper(markerMapper);
+    marker_->GetProperty()->SetColor(1.0, 0.15, 0.15);
+    centerline_->VisibilityOff();
+    marker_->VisibilityOff();
+    renderer_->AddActor(centerline_);
+    renderer_->AddActor(marker_);
+}
+
+void OverviewScene::setNavigation(const NavigationState& state) {
+    if (!study_.path.empty()) {
+        const size_t i = static_cast<size_t>(
+            std::clamp<int>(state.cameraIndex, 0, static_cast<int>(study_.path.size()) - 1));
+        markerMm_ = pathPoint(study_, i);
+        markerSource_->SetCenter(markerMm_.x, markerMm_.y, markerMm_.z);
+    }
+    const double zoom = std::clamp(static_cast<double>(state.overviewZoom), 0.05, 100.0);
+    const double distance =
+        radius_ / std::sin(0.5 * kViewAngleDeg * kPi / 180.0) / zoom; // sphere fills the view
+    // Anterior view: the viewer stands in front of the patient, looking posterior.
+    const glm::dvec3 eye = centre_ + distance * axes_.anterior();
+    vtkCamera* cam = renderer_->GetActiveCamera();
+    cam->SetFocalPoint(centre_.x, centre_.y, centre_.z);
+    cam->SetPosition(eye.x, eye.y, eye.z);
+    cam->SetViewUp(axes_.superior.x, axes_.superior.y, axes_.superior.z);
+    cam->Azimuth(state.orbitAzimuthDeg);
+    cam->Elevation(state.orbitElevationDeg);
+    cam->OrthogonalizeViewUp();
+    cam->SetClippingRange(std::max(0.1, distance - 1.5 * radius_), distance + 1.5 * radius_);
+}
+
+void OverviewScene::setOpacity(double opacity) {
+    surface_->GetProperty()->SetOpacity(std::clamp(opacity, 0.0, 1.0));
+}
+
+void OverviewScene::setPolydataOverlaysVisible(bool visible) {
+    centerline_->SetVisibility(visible);
+    marker_->SetVisibility(visible);
+}
+
+glm::dvec2 OverviewScene::project(const glm::dvec3& p, int width, int height) const {
+    vtkCamera* cam = renderer_->GetActiveCamera();
+    const double aspect = static_cast<double>(width) / std::max(1, height);
+    vtkMatrix4x4* m = cam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0);
+    const double in[4] = {p.x, p.y, p.z, 1.0};
+    double out[4];
+    m->MultiplyPoint(in, out);
+    const double w = std::abs(out[3]) > 1e-12 ? out[3] : 1e-12;
+    const double ndcX = out[0] / w, ndcY = out[1] / w;
+    return {(ndcX + 1.0) * 0.5 * width, (1.0 - ndcY) * 0.5 * height};
+}
+
+std::vector<glm::dvec2> OverviewScene::projectCenterline(int width, int height) const {
+    std::vector<glm::dvec2> out;
+    out.reserve(study_.path.size());
+    for (size_t i = 0; i < study_.path.size(); ++i)
+        out.push_back(project(pathPoint(study_, i), width, height));
+    return out;
+}
+
+} // namespace wvc

@@ -1,0 +1,66 @@
+#pragma once
+/// @file RayCastTextures.h
+/// @brief The three textures of the distance-field ray caster (private to wvc_rendering).
+
+#include <vtkSmartPointer.h>
+#include <vtkTimeStamp.h>
+
+#include <array>
+#include <string>
+
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkVolumeProperty;
+class vtkWindow;
+
+namespace wvc {
+
+/// @brief Owns and uploads the CT, distance-field and transfer-function textures; each is
+/// re-uploaded only when its source changed (new object or newer modification time).
+///
+/// CT: R16, (HU + 32768) / 65535, linear filtering. Distance field: R8, nearest filtering.
+/// Transfer function: 1D RGBA32F, kTransferSize texels over the CT's scalar range.
+class RayCastTextures {
+public:
+    static constexpr int kTransferSize = 4096;
+
+    RayCastTextures();
+    ~RayCastTextures();
+    RayCastTextures(const RayCastTextures&) = delete;
+    RayCastTextures& operator=(const RayCastTextures&) = delete;
+
+    /// Each update returns false and fills error() when the source cannot be used.
+    bool updateCt(vtkOpenGLRenderWindow* window, vtkImageData* ct);
+    /// `field` may be null (no skipping); it must share the CT's dimensions.
+    bool updateDistance(vtkOpenGLRenderWindow* window, vtkImageData* field, vtkImageData* ct);
+    bool updateTransferFunction(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
+
+    bool hasDistance() const { return distance_ != nullptr; }
+    std::array<double, 2> transferRange() const { return transferRange_; }
+    const std::string& error() const { return error_; }
+
+    /// Binds all textures to texture units; unit() gives each one's unit while active.
+    void activate();
+    void deactivate();
+    int ctUnit() const;
+    int distanceUnit() const;
+    int transferUnit() const;
+
+    void release(vtkWindow* window);
+
+private:
+    vtkSmartPointer<vtkTextureObject> ct_;
+    vtkSmartPointer<vtkTextureObject> distance_;
+    vtkSmartPointer<vtkTextureObject> transfer_;
+    // What was uploaded last (pointer identity + modification time).
+    vtkImageData* ctSource_ = nullptr;
+    vtkImageData* distanceSource_ = nullptr;
+    vtkVolumeProperty* transferSource_ = nullptr;
+    vtkTimeStamp ctTime_, distanceTime_, transferTime_;
+    std::array<double, 2> transferRange_{{-1024.0, 3071.0}};
+    std::array<double, 2> ctRange_{{-1024.0, 3071.0}};
+    std::string error_;
+};
+
+} // namespace wvc

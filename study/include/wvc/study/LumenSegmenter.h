@@ -1,0 +1,83 @@
+#pragma once
+/// @file LumenSegmenter.h
+/// @brief Colon lumen segmentation with electronic cleansing of tagged fluid.
+
+#include "wvc/core/Progress.h"
+
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace wvc {
+
+/// @brief What the segmentation found, for the CLI, study.json notes and tests.
+struct LumenStats {
+    int gasComponents = 0;             ///< gas regions inside the body before selection
+    int componentsKept = 0;            ///< gas regions kept as colon
+    int lungComponents = 0;            ///< gas regions dropped as lung
+    long long lumenVoxels = 0;         ///< voxels of the final mask
+    long long gasVoxels = 0;           ///< kept gas voxels (after boundary growth)
+    long long fluidVoxelsCleansed = 0; ///< tagged-fluid voxels joined to the lumen
+    long long rimVoxels = 0;           ///< air-fluid partial-volume rim voxels joined
+    long long holeVoxelsFilled = 0;    ///< small enclosed holes filled
+    std::vector<std::string> notes;    ///< one sentence per decision worth telling
+};
+
+/// @brief The lumen mask (VTK_UNSIGNED_CHAR, 1 = colon lumen, the CT's grid) and its stats.
+struct LumenSegmentation {
+    vtkSmartPointer<vtkImageData> lumen;
+    LumenStats stats;
+};
+
+/// @brief Segments the colon lumen from a CT colonography scan (int16 HU).
+///
+/// Steps: light [1 2 1] smoothing; gas = smoothed HU below gasHu; the body is what is not
+/// low-density air connected to the in-plane border of each axial slice (so air outside the
+/// body drops out even where the colon reaches the first or last slice); gas regions inside the
+/// body are labelled (6-connected); lung regions (a lung-like darkest quartile, brighter than
+/// lungP25Hu) are dropped; the colon is the largest region plus every region of at least
+/// keepFraction of it, or of at least elongatedFraction of it when it is tube-like
+/// (bounding-box diagonal >= minElongation equivalent-sphere diameters); kept gas grows up to
+/// growVoxels into voxels below boundaryHu (the partial-volume half of the wall edge).
+/// Electronic cleansing: tagged-fluid regions (above fluidHu) whose contact band with the kept
+/// gas holds at least minFluidContact of their voxels join the lumen, and so does the
+/// partial-volume rim between gas and fluid (voxels within rimVoxels of both). Small enclosed
+/// holes (up to maxHoleMl) are filled; no morphological closing, so polyps keep their shape.
+class LumenSegmenter {
+public:
+    /// @brief Thresholds and rules; the defaults suit CT colonography at 0.5-2 mm voxels.
+    struct Options {
+        double gasHu = -700.0;           ///< gas core threshold (smoothed HU)
+        double boundaryHu = -450.0;      ///< lumen edge: half way from gas to soft tissue
+        int growVoxels = 2;              ///< boundary growth depth from the gas core
+        double outsideHu = -400.0;       ///< air outside the body
+        double lungP25Hu = -955.0;       ///< regions whose darkest quartile is brighter: lung
+        double lungMinMl = 20.0;         ///< lung test applies to regions at least this big
+        double minComponentMl = 0.5;     ///< smaller gas regions are never colon
+        double keepFraction = 0.25;      ///< of the largest region: kept whatever its shape
+        double elongatedFraction = 0.01; ///< of the largest region: kept when tube-like
+        double minElongation = 2.5;      ///< bounding-box diagonal / equivalent diameter
+        double minColonMl = 5.0;         ///< less kept gas than this: no colon
+        double fluidHu = 200.0;          ///< tagged fluid threshold (smoothed HU)
+        double minFluidContact = 0.01;   ///< fraction of a fluid region touching the gas band
+        int rimVoxels = 2;               ///< air-fluid rim thickness (voxels)
+        double maxHoleMl = 1.0;          ///< enclosed holes up to this volume are filled
+        int threads = 0;                 ///< 0 = all cores
+    };
+
+    /// Segments `ct` (VTK_SHORT HU; other scalar types are converted). axesLps: unit vectors
+    /// of the i, j, k axes in LPS (StudyInfo::axesLps). Reports stage "segment" fractions.
+    /// Throws NoColonError when no colon-like gas is found, InputError on an unusable volume,
+    /// CancelledError when cancelled.
+    static LumenSegmentation segment(vtkImageData* ct, const std::array<double, 9>& axesLps,
+                                     const Options& options, const Progress& progress = {});
+    static LumenSegmentation segment(vtkImageData* ct, const std::array<double, 9>& axesLps,
+                                     const Progress& progress = {}) {
+        return segment(ct, axesLps, Options{}, progress);
+    }
+};
+
+} // namespace wvc

@@ -1,0 +1,37 @@
+#pragma once
+/// @file VolumeReader.h
+/// @brief Reads a CT scan (DICOM series, NIfTI, MetaImage, NRRD or VTI) into memory as int16
+/// Hounsfield units on the input's voxel grid.
+
+#include "wvc/core/Progress.h"
+
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace wvc {
+
+/// @brief A CT volume as loaded, on the input's voxel grid.
+struct LoadedVolume {
+    /// VTK_SHORT, Hounsfield units clamped to [-1024, 3071]; world = origin + index *
+    /// spacing, no direction matrix. Voxel order of the file as stored (DICOM: columns = i,
+    /// rows = j with the first stored row at j = 0, slices = k ascending along the normal).
+    vtkSmartPointer<vtkImageData> ct;
+    /// Unit vectors of the i, j, k axes in patient LPS (see Study.h StudyInfo::axesLps).
+    std::array<double, 9> axesLps{1, 0, 0, 0, 1, 0, 0, 0, 1};
+    /// What was read, e.g. "DICOM series 1.2.3 (CT, 20 slices)" or "NIfTI file x.nii.gz".
+    std::string description;
+    /// What was done on the way, e.g. "resampled gantry tilt of 18.5 degrees".
+    std::vector<std::string> notes;
+};
+
+/// Reads a DICOM folder (or a single DICOM file of a multi-frame series), .nii/.nii.gz,
+/// .mha/.mhd, .nrrd/.nhdr or .vti. Throws InputError with one clear sentence on any bad
+/// input (missing, unreadable, truncated, not CT, colour, too few slices, missing slices,
+/// absurd size), CancelledError when progress.cancel is set. Reports stage "load".
+LoadedVolume readCtVolume(const std::string& path, const Progress& progress = {});
+
+} // namespace wvc

@@ -1,0 +1,320 @@
+#include "DicomSeriesReader.h"
+
+#include "SliceStackResampler.h"
+#include "VolumeChecks.h"
+
+#include "wvc/core/Error.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkDICOMDirectory.h>
+#include <vtkDICOMItem.h>
+#include <vtkDICOMMetaData.h>
+#include <vtkDICOMReader.h>
+#include <vtkDICOMTag.h>
+#include <vtkDICOMValue.h>
+#include <vtkErrorCode.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkStringArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <numeric>
+#include <sys/stat.h>
+
+namespace wvc {
+namespace {
+
+bool isDirectory(const std::string& path) {
+    struct stat info {};
+    return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+}
+
+std::string degrees(double v) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.1f", v);
+    return buffer;
+}
+
+struct ProgressRelay {
+    const Progress* progress = nullptr;
+    vtkDICOMReader* reader = nullptr;
+};
+
+void relayProgress(vtkObject*, unsigned long, void* clientData, void* callData) {
+    auto* relay = static_cast<ProgressRelay*>(clientData);
+    const double fraction = callData ? *static_cast<double*>(callData) : 0.0;
+    (*relay->progress)("load", 0.1 + 0.6 * fraction);
+    if (relay->progress->cancelled())
+        relay->reader->SetAbortExecute(1);
+}
+
+/// Reads `count` doubles of `tag` for slice (file, frame); false if absent.
+bool readDoubles(vtkDICOMMetaData* meta, int file, int frame, vtkDICOMTag tag, double* out,
+                 unsigned count) {
+    const vtkDICOMValue& value = meta->Get(file, frame, tag);
+    if (!value.IsValid() || value.GetNumberOfValues() < count)
+        return false;
+    value.GetValues(out, count);
+    for (unsigned v = 0; v < count; ++v)
+        if (!std::isfinite(out[v]))
+            return false;
+    return true;
+}
+
+} // namespace
+
+DicomSeriesReader::DicomSeriesReader(const std::string& path, VolumeReaderMessages& messages)
+    : path_(path), name_((isDirectory(path) ? "DICOM folder " : "DICOM file ") + path),
+      messages_(messages) {}
+
+LoadedVolume DicomSeriesReader::read(const Progress& progress) {
+    progress("load", 0.0);
+    vtkSmartPointer<vtkStringArray> files = chooseSeriesFiles();
+    progress.check();
+    auto reader = vtkSmartPointer<vtkDICOMReader>::New();
+    messages_.watch(reader);
+    reader->SetFileNames(files);
+    reader->SetMemoryRowOrderToFileNative();
+    reader->AutoRescaleOff(); // each slice's own slope/intercept is applied below
+    readHeader(reader);
+    readPixels(reader, progress);
+    SliceStack stack = buildSliceStack(reader);
+    sortAlongNormal(stack);
+    LoadedVolume volume = toRectilinearVolume(stack, progress);
+    progress("load", 1.0);
+    return volume;
+}
+
+vtkSmartPointer<vtkStringArray> DicomSeriesReader::chooseSeriesFiles() {
+    auto directory = vtkSmartPointer<vtkDICOMDirectory>::New();
+    messages_.watch(directory);
+    const bool folder = isDirectory(path_);
+    if (folder) {
+        directory->SetDirectoryName(path_.c_str());
+        directory->SetScanDepth(2);
+    } else {
+        vtkNew<vtkStringArray> names;
+        names->InsertNextValue(path_);
+        directory->SetInputFileNames(names);
+    }
+    directory->RequirePixelDataOn();
+    directory->Update();
+    messages_.clearErrors(); // unreadable files are skipped by the scan, not fatal
+    const int seriesCount = directory->GetNumberOfSeries();
+    if (seriesCount == 0) {
+        if (folder)
+            throw InputError("no DICOM image found in folder " + path_);
+        vtkNew<vtkDICOMReader> probe;
+        if (!probe->CanReadFile(path_.c_str()))
+            throw InputError(path_ + " is neither a DICOM file nor a volume file of a " +
+                             "supported type (.nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr, .vti)");
+        auto single = vtkSmartPointer<vtkStringArray>::New(); // let the reader judge it
+        single->InsertNextValue(path_);
+        return single;
+    }
+    int best = -1;
+    vtkIdType bestCount = 0;
+    int ctSeries = 0;
+    std::map<std::string, int> modalities;
+    for (int s = 0; s < seriesCount; ++s) {
+        const std::string modality = directory->GetSeriesRecord(s).Get(DC::Modality).AsString();
+        ++modalities[modality.empty() ? "unknown" : modality];
+        const vtkIdType count = directory->GetFileNamesForSeries(s)->GetNumberOfValues();
+        if (modality != "CT")
+            continue;
+        ++ctSeries;
+        if (count > bestCount) {
+            best = s;
+            bestCount = count;
+        }
+    }
+    if (best < 0) {
+        std::string found;
+        for (const auto& [modality, count] : modalities)
+            found += (found.empty() ? "" : ", ") + modality;
+        throw InputError(name_ + " holds no CT image (modality " + found + ")");
+    }
+    seriesUid_ = directory->GetSeriesRecord(best).Get(DC::SeriesInstanceUID).AsString();
+    if (ctSeries > 1)
+        notes_.push_back("chose CT series " + seriesUid_ + " (" + std::to_string(bestCount) +
+                         " files) of " + std::to_string(ctSeries) + " CT series");
+    return directory->GetFileNamesForSeries(best);
+}
+
+void DicomSeriesReader::failOnErrors(vtkDICOMReader* reader, const std::string& doing) {
+    const unsigned long code = reader->GetErrorCode();
+    if (!messages_.hasErrors() && code == vtkErrorCode::NoError)
+        return;
+    std::string why = messages_.hasErrors() ? messages_.firstError()
+                                            : VolumeReaderMessages::describeErrorCode(code);
+    throw InputError("cannot " + doing + " " + name_ + ": " + why);
+}
+
+void DicomSeriesReader::readHeader(vtkDICOMReader* reader) {
+    reader->UpdateInformation();
+    failOnErrors(reader, "read");
+    vtkDICOMMetaData* meta = reader->GetMetaData();
+    const std::string modality = meta->Get(DC::Modality).AsString();
+    if (modality != "CT")
+        throw InputError(name_ + " is not a CT image (modality " +
+                         (modality.empty() ? std::string("unknown") : modality) + ")");
+    if (seriesUid_.empty())
+        seriesUid_ = meta->Get(DC::SeriesInstanceUID).AsString();
+    vtkInformation* info = reader->GetOutputInformation(0);
+    int extent[6];
+    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+    const std::array<int, 3> dims{extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
+                                  extent[5] - extent[4] + 1};
+    const int samples = meta->Get(DC::SamplesPerPixel).AsInt();
+    checkSingleComponent(std::max({samples, 1, vtkImageData::GetNumberOfScalarComponents(info)}),
+                         name_);
+    if (reader->GetTimeDimension() > 1)
+        throw InputError(name_ + " holds " + std::to_string(reader->GetTimeDimension()) +
+                         " acquisitions of the same slices (a time series); give one volume");
+    checkVolumeSize(dims, 4, name_); // stored values plus the int16 copy
+}
+
+void DicomSeriesReader::readPixels(vtkDICOMReader* reader, const Progress& progress) {
+    ProgressRelay relay{&progress, reader};
+    vtkNew<vtkCallbackCommand> observer;
+    observer->SetCallback(relayProgress);
+    observer->SetClientData(&relay);
+    const unsigned long tag = reader->AddObserver(vtkCommand::ProgressEvent, observer);
+    reader->Update();
+    reader->RemoveObserver(tag);
+    progress.check();
+    failOnErrors(reader, "decode");
+    vtkImageData* image = reader->GetOutput();
+    int dims[3];
+    image->GetDimensions(dims);
+    if (!image->GetPointData() || !image->GetPointData()->GetScalars() ||
+        image->GetNumberOfPoints() <= 0)
+        throw InputError(name_ + " holds no image data");
+    checkEnoughSlices({dims[0], dims[1], dims[2]}, name_);
+}
+
+SliceStack DicomSeriesReader::buildSliceStack(vtkDICOMReader* reader) {
+    vtkImageData* image = reader->GetOutput();
+    vtkDICOMMetaData* meta = reader->GetMetaData();
+    vtkIntArray* fileIndex = reader->GetFileIndexArray();
+    vtkIntArray* frameIndex = reader->GetFrameIndexArray();
+    int dims[3];
+    image->GetDimensions(dims);
+    if (!fileIndex || !frameIndex || fileIndex->GetNumberOfTuples() != dims[2])
+        throw InputError(name_ + " has slices that cannot be matched to its files");
+    SliceStack stack;
+    std::vector<HuRescale> rescale(dims[2]);
+    double firstOrientation[6] = {0, 0, 0, 0, 0, 0};
+    for (int k = 0; k < dims[2]; ++k) {
+        const int file = int(fileIndex->GetComponent(k, 0));
+        const int frame = int(frameIndex->GetComponent(k, 0));
+        double position[3], orientation[6];
+        if (!readDoubles(meta, file, frame, DC::ImagePositionPatient, position, 3) ||
+            !readDoubles(meta, file, frame, DC::ImageOrientationPatient, orientation, 6))
+            throw InputError(name_ + " lacks the image position or orientation of slice " +
+                             std::to_string(k + 1) + ", so the slices cannot be placed");
+        if (k == 0)
+            std::copy(orientation, orientation + 6, firstOrientation);
+        for (int v = 0; v < 6; ++v)
+            if (std::abs(orientation[v] - firstOrientation[v]) > 1e-3)
+                throw InputError(name_ + " has slices with different orientations (e.g. a "
+                                         "variable gantry tilt), which is not supported");
+        stack.positions.push_back({position[0], position[1], position[2]});
+        double slope = 1.0, intercept = 0.0;
+        if (readDoubles(meta, file, frame, DC::RescaleSlope, &slope, 1) && slope == 0.0)
+            throw InputError(name_ + " has a rescale slope of zero");
+        readDoubles(meta, file, frame, DC::RescaleIntercept, &intercept, 1);
+        rescale[k] = {slope, intercept};
+    }
+    stack.rowDirection = {firstOrientation[0], firstOrientation[1], firstOrientation[2]};
+    stack.columnDirection = {firstOrientation[3], firstOrientation[4], firstOrientation[5]};
+    stack.pixelSpacingI = image->GetSpacing()[0];
+    stack.pixelSpacingJ = image->GetSpacing()[1];
+    if (!(stack.pixelSpacingI > 0.0) || !(stack.pixelSpacingJ > 0.0))
+        throw InputError(name_ + " has an invalid pixel spacing");
+    stack.hu = toHounsfieldInt16(image, rescale, nullptr);
+    return stack;
+}
+
+void DicomSeriesReader::sortAlongNormal(SliceStack& stack) const {
+    const Vec3& r = stack.rowDirection;
+    const Vec3& c = stack.columnDirection;
+    const Vec3 n{r[1] * c[2] - r[2] * c[1], r[2] * c[0] - r[0] * c[2], r[0] * c[1] - r[1] * c[0]};
+    const size_t count = stack.positions.size();
+    std::vector<double> along(count);
+    for (size_t k = 0; k < count; ++k)
+        along[k] = n[0] * stack.positions[k][0] + n[1] * stack.positions[k][1] +
+                   n[2] * stack.positions[k][2];
+    std::vector<size_t> order(count);
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return along[a] < along[b]; });
+    if (std::is_sorted(order.begin(), order.end()))
+        return;
+    auto sorted = vtkSmartPointer<vtkImageData>::New();
+    sorted->CopyStructure(stack.hu);
+    sorted->AllocateScalars(VTK_SHORT, 1);
+    int dims[3];
+    stack.hu->GetDimensions(dims);
+    const size_t slice = size_t(dims[0]) * dims[1];
+    const short* src = static_cast<const short*>(stack.hu->GetScalarPointer());
+    short* dst = static_cast<short*>(sorted->GetScalarPointer());
+    std::vector<Vec3> positions(count);
+    for (size_t k = 0; k < count; ++k) {
+        std::memcpy(dst + k * slice, src + order[k] * slice, slice * sizeof(short));
+        positions[k] = stack.positions[order[k]];
+    }
+    stack.hu = sorted;
+    stack.positions = positions;
+}
+
+LoadedVolume DicomSeriesReader::toRectilinearVolume(SliceStack& stack, const Progress& progress) {
+    const SeriesGeometry geometry(stack);
+    LoadedVolume volume;
+    const Vec3 n = geometry.normal();
+    volume.axesLps = {stack.rowDirection[0],
+                      stack.rowDirection[1],
+                      stack.rowDirection[2],
+                      stack.columnDirection[0],
+                      stack.columnDirection[1],
+                      stack.columnDirection[2],
+                      n[0],
+                      n[1],
+                      n[2]};
+    int dims[3];
+    stack.hu->GetDimensions(dims);
+    volume.description = "DICOM series " + (seriesUid_.empty() ? std::string("?") : seriesUid_) +
+                         " (CT, " + std::to_string(dims[2]) + " slices)";
+    volume.notes = notes_;
+    if (geometry.evenlySpaced() && !geometry.tilted()) {
+        volume.ct = stack.hu;
+        volume.ct->SetOrigin(stack.positions.front().data());
+        const double spacingK = geometry.offsets().back() / double(dims[2] - 1);
+        volume.ct->SetSpacing(stack.pixelSpacingI, stack.pixelSpacingJ, spacingK);
+        return volume;
+    }
+    const SliceStackResampler resampler(stack, geometry);
+    checkVolumeSize(resampler.outputDims(), 2, name_ + " after resampling");
+    volume.ct = resampler.resample(progress);
+    if (geometry.tilted())
+        volume.notes.push_back("resampled gantry tilt of " + degrees(geometry.tiltDegrees()) +
+                               " degrees onto a rectilinear grid along the tilted slice planes");
+    if (!geometry.evenlySpaced())
+        volume.notes.push_back("resampled uneven slice spacing (" + degrees(geometry.minSpacing()) +
+                               " to " + degrees(geometry.maxSpacing()) + " mm) to a uniform " +
+                               degrees(resampler.sliceSpacing()) + " mm");
+    else
+        volume.notes.push_back("slice spacing " + degrees(resampler.sliceSpacing()) + " mm");
+    return volume;
+}
+
+} // namespace wvc

@@ -1,0 +1,47 @@
+#pragma once
+/// @file DicomSeriesReader.h
+/// @brief Reads the CT series of a DICOM folder (or one multi-frame DICOM file).
+
+#include "SeriesGeometry.h"
+#include "VolumeReaderMessages.h"
+
+#include "wvc/core/Progress.h"
+#include "wvc/study/VolumeReader.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkDICOMReader;
+class vtkStringArray;
+
+namespace wvc {
+
+/// @brief Picks the CT series with the most slices (vtkDICOMDirectory), reads it with
+/// vtkDICOMReader (compressed syntaxes decode through GDCM) in file-native row order,
+/// applies each slice's rescale slope/intercept to int16 HU, sorts the slices ascending
+/// along the normal (row x column) and resamples uneven spacing or gantry tilt onto a
+/// rectilinear grid. Every problem becomes an InputError with one sentence.
+class DicomSeriesReader {
+public:
+    DicomSeriesReader(const std::string& path, VolumeReaderMessages& messages);
+    LoadedVolume read(const Progress& progress);
+
+private:
+    vtkSmartPointer<vtkStringArray> chooseSeriesFiles();
+    void readHeader(vtkDICOMReader* reader);
+    void readPixels(vtkDICOMReader* reader, const Progress& progress);
+    SliceStack buildSliceStack(vtkDICOMReader* reader);
+    void sortAlongNormal(SliceStack& stack) const;
+    LoadedVolume toRectilinearVolume(SliceStack& stack, const Progress& progress);
+    void failOnErrors(vtkDICOMReader* reader, const std::string& doing);
+
+    std::string path_;
+    std::string name_; ///< how messages name the input
+    VolumeReaderMessages& messages_;
+    std::string seriesUid_;
+    std::vector<std::string> notes_;
+};
+
+} // namespace wvc

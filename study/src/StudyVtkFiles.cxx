@@ -1,0 +1,144 @@
+/// @file StudyVtkFiles.cxx
+/// @brief VTK XML reading and writing with errors captured and files replaced atomically.
+
+#include "StudyVtkFiles.h"
+
+#include "wvc/core/AtomicFile.h"
+#include "wvc/core/Error.h"
+
+#include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLImageDataWriter.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cstdio>
+#include <mutex>
+#include <sys/stat.h>
+
+namespace wvc {
+
+namespace {
+
+/// @brief Output window that keeps the first error VTK reports instead of printing it.
+class StudyCapturingWindow : public vtkOutputWindow {
+public:
+    static StudyCapturingWindow* New();
+    vtkTypeMacro(StudyCapturingWindow, vtkOutputWindow);
+    void DisplayText(const char*) override {}
+    void DisplayErrorText(const char* text) override { keep(text); }
+    void DisplayWarningText(const char*) override {}
+    void DisplayGenericWarningText(const char*) override {}
+    void DisplayDebugText(const char*) override {}
+    std::string firstError;
+
+private:
+    void keep(const char* text) {
+        if (!firstError.empty() || !text)
+            return;
+        // VTK's text is "ERROR: In file, line N\nclass (0x...): message\n\n": keep the message.
+        std::string t = text;
+        const auto colon = t.find("): ");
+        if (colon != std::string::npos)
+            t = t.substr(colon + 3);
+        while (!t.empty() && (t.back() == '\n' || t.back() == ' ' || t.back() == '\r'))
+            t.pop_back();
+        for (auto& c : t)
+            if (c == '\n' || c == '\r')
+                c = ' ';
+        firstError = t.empty() ? "unknown VTK error" : t;
+    }
+};
+vtkStandardNewMacro(StudyCapturingWindow);
+
+/// @brief Installs a StudyCapturingWindow for its lifetime (one at a time, process-wide).
+class StudyMessageCapture {
+public:
+    StudyMessageCapture() : lock_(mutex()) {
+        previous_ = vtkOutputWindow::GetInstance();
+        window_ = vtkSmartPointer<StudyCapturingWindow>::New();
+        vtkOutputWindow::SetInstance(window_);
+    }
+    ~StudyMessageCapture() { vtkOutputWindow::SetInstance(previous_); }
+    const std::string& firstError() const { return window_->firstError; }
+
+private:
+    static std::mutex& mutex() {
+        static std::mutex m;
+        return m;
+    }
+    std::lock_guard<std::mutex> lock_;
+    vtkSmartPointer<vtkOutputWindow> previous_;
+    vtkSmartPointer<StudyCapturingWindow> window_;
+};
+
+std::string baseName(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+bool isRegularFile(const std::string& path) {
+    struct stat st {};
+    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+template <class Writer> void writeAtomically(const std::string& path, vtkDataObject* data) {
+    const std::string tmp = temporaryPathBeside(path);
+    std::string error;
+    {
+        StudyMessageCapture capture;
+        auto writer = vtkSmartPointer<Writer>::New();
+        writer->SetInputData(data);
+        writer->SetFileName(tmp.c_str());
+        writer->SetDataModeToAppended();
+        writer->EncodeAppendedDataOff();
+        writer->SetCompressorTypeToZLib();
+        writer->SetCompressionLevel(1);
+        if (!writer->Write() || writer->GetErrorCode() != 0)
+            error = capture.firstError().empty() ? "write failed" : capture.firstError();
+    }
+    if (!error.empty()) {
+        std::remove(tmp.c_str());
+        throw IoError("cannot write " + path + ": " + error);
+    }
+    commitAtomically(tmp, path);
+}
+
+template <class Reader, class Data> vtkSmartPointer<Data> readChecked(const std::string& path) {
+    if (!isRegularFile(path))
+        throw InputError("study file " + baseName(path) + " is missing");
+    StudyMessageCapture capture;
+    auto reader = vtkSmartPointer<Reader>::New();
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkSmartPointer<Data> out = reader->GetOutput();
+    if (!capture.firstError().empty() || reader->GetErrorCode() != 0 || !out)
+        throw InputError(
+            "study file " + baseName(path) + " is unreadable: " +
+            (capture.firstError().empty() ? std::string("read failed") : capture.firstError()));
+    return out;
+}
+
+} // namespace
+
+void StudyVtkFiles::writeImage(const std::string& path, vtkImageData* image) {
+    writeAtomically<vtkXMLImageDataWriter>(path, image);
+}
+
+void StudyVtkFiles::writePolyData(const std::string& path, vtkPolyData* mesh) {
+    writeAtomically<vtkXMLPolyDataWriter>(path, mesh);
+}
+
+vtkSmartPointer<vtkImageData> StudyVtkFiles::readImage(const std::string& path) {
+    auto image = readChecked<vtkXMLImageDataReader, vtkImageData>(path);
+    if (!image->GetPointData() || !image->GetPointData()->GetScalars())
+        throw InputError("study file " + baseName(path) + " has no voxel values");
+    return image;
+}
+
+vtkSmartPointer<vtkPolyData> StudyVtkFiles::readPolyData(const std::string& path) {
+    return readChecked<vtkXMLPolyDataReader, vtkPolyData>(path);
+}
+
+} // namespace wvc

@@ -1,0 +1,89 @@
+#pragma once
+/// @file WorkstationWindow.h
+/// @brief The radiologist's main window: endoscopic view large, the four slices and the
+/// overview beside it, all linked to one navigation state; open, export, serve.
+
+#include "wvc/rendering/SliceViews.h"
+#include "wvc/study/Study.h"
+
+#include <QMainWindow>
+
+#include <memory>
+
+class QLabel;
+class QMenu;
+class QProgressDialog;
+class QSlider;
+class QDoubleSpinBox;
+
+namespace wvc {
+
+class NavigationController;
+class SceneViewWidget;
+class SliceImageWidget;
+class StudyOpener;
+class StudyViews;
+class SnapshotExporter;
+class ServePanel;
+struct NavigationState;
+
+/// @brief Main window of wvc-workstation.
+class WorkstationWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit WorkstationWindow(QWidget* parent = nullptr);
+    ~WorkstationWindow() override;
+
+    /// Opens a study folder, a DICOM folder or a volume file (prepared in the background).
+    void openPath(const QString& path);
+    /// The open study's views (nullptr before one is open).
+    StudyViews* views() const { return views_.get(); }
+    NavigationController* navigation() const { return navigation_; }
+    SnapshotExporter* exporter() const { return exporter_; }
+    ServePanel* servePanel() const { return serve_; }
+    SceneViewWidget* endoscopicWidget() const { return endoscopic_; }
+    SceneViewWidget* overviewWidget() const { return overview_; }
+    SliceImageWidget* sliceWidget(SliceKind kind) const { return slices_[int(kind)]; }
+    QString studyFolder() const { return studyFolder_; }
+
+signals:
+    void studyOpened(const QString& folder);
+    void viewsUpdated();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildViews();
+    void buildMenus();
+    void buildToolBar();
+    void showStudy(std::shared_ptr<const Study> study, const QString& folder);
+    void refresh(const NavigationState& state);
+    void onProgress(const QString& stage, int index, double fraction);
+    void onSliceClicked(SliceKind kind, QPointF pixel);
+    void onOverviewClicked(QPoint pos);
+    void chooseAndOpen(bool folder);
+    void setPreset(WindowLevelPreset preset);
+    void rememberRecent(const QString& path);
+    void rebuildRecentMenu();
+    void showShortcuts();
+    void fail(const QString& message);
+
+    NavigationController* navigation_;
+    StudyOpener* opener_;
+    SnapshotExporter* exporter_;
+    ServePanel* serve_ = nullptr;
+    std::unique_ptr<StudyViews> views_;
+    SceneViewWidget* endoscopic_ = nullptr;
+    SceneViewWidget* overview_ = nullptr;
+    SliceImageWidget* slices_[4] = {};
+    QSlider* slider_ = nullptr;
+    QDoubleSpinBox* speed_ = nullptr;
+    QLabel* position_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QProgressDialog* progress_ = nullptr;
+    QString studyFolder_;
+    WindowLevelPreset preset_ = WindowLevelPreset::Colon;
+};
+
+} // namespace wvc

@@ -1,0 +1,106 @@
+#include "wvc/workstation/NavigationController.h"
+
+#include <QTimer>
+
+#include <algorithm>
+#include <cmath>
+
+namespace wvc {
+
+NavigationController::NavigationController(QObject* parent)
+    : QObject(parent), timer_(new QTimer(this)) {
+    timer_->setTimerType(Qt::PreciseTimer);
+    connect(timer_, &QTimer::timeout, this, &NavigationController::advance);
+}
+
+void NavigationController::reset(int cameraCount) {
+    setPlaying(false);
+    cameraCount_ = std::max(0, cameraCount);
+    state_ = NavigationState{};
+    emit stateChanged(state_);
+}
+
+bool NavigationController::isPlaying() const {
+    return timer_->isActive();
+}
+
+void NavigationController::setState(const NavigationState& state) {
+    commit(state);
+}
+
+void NavigationController::setPlaying(bool playing) {
+    if (playing == isPlaying() || (playing && cameraCount_ < 2))
+        return;
+    if (playing)
+        timer_->start(static_cast<int>(std::lround(1000.0 / framesPerSecond_)));
+    else
+        timer_->stop();
+    emit playingChanged(playing);
+}
+
+void NavigationController::setSpeed(double framesPerSecond) {
+    framesPerSecond_ = std::clamp(framesPerSecond, 0.5, 60.0);
+    if (isPlaying())
+        timer_->setInterval(static_cast<int>(std::lround(1000.0 / framesPerSecond_)));
+}
+
+void NavigationController::advance() {
+    NavigationState next = state_;
+    if (!stepAlongCenterline(next, cameraCount_)) {
+        setPlaying(false);
+        return;
+    }
+    commit(next);
+}
+
+void NavigationController::step(int steps) {
+    NavigationState next = state_;
+    jumpToCamera(next, state_.cameraIndex + steps * state_.direction, cameraCount_);
+    commit(next);
+}
+
+void NavigationController::jumpTo(int cameraIndex) {
+    NavigationState next = state_;
+    jumpToCamera(next, cameraIndex, cameraCount_);
+    commit(next);
+}
+
+void NavigationController::setForward(bool forward) {
+    NavigationState next = state_;
+    next.direction = forward ? 1 : -1;
+    commit(next);
+}
+
+void NavigationController::flip() {
+    NavigationState next = state_;
+    next.flipped = !next.flipped;
+    commit(next);
+}
+
+void NavigationController::rotate(float dx, float dy, int viewSide, bool overview) {
+    NavigationState next = state_;
+    applyRotateDrag(next, overview, dx, dy, viewSide);
+    commit(next);
+}
+
+void NavigationController::zoom(float dy, int viewSide, bool overview) {
+    NavigationState next = state_;
+    applyZoomDrag(next, overview, dy, viewSide);
+    commit(next);
+}
+
+void NavigationController::resetView() {
+    NavigationState next;
+    next.cameraIndex = state_.cameraIndex;
+    next.direction = state_.direction;
+    commit(next);
+}
+
+void NavigationController::commit(const NavigationState& next) {
+    if (next == state_)
+        return;
+    state_ = next;
+    emit stateChanged(state_);
+}
+
+} // namespace wvc

@@ -1,0 +1,58 @@
+#include "wvc/workstation/StudyViews.h"
+
+#include <glm/geometric.hpp>
+
+#include <limits>
+
+namespace wvc {
+
+StudyViews::StudyViews(std::shared_ptr<const Study> study)
+    : study_(std::move(study)), endoscopic_(*study_), overview_(*study_), slices_(*study_) {
+    endoscopic_.setCenterlineVisible(true);
+    overview_.setPolydataOverlaysVisible(true);
+}
+
+void StudyViews::apply(const NavigationState& state) {
+    endoscopic_.setNavigation(state);
+    overview_.setNavigation(state);
+}
+
+QImage StudyViews::renderSlice(SliceKind kind, const NavigationState& state, int side,
+                               QPointF& marker) {
+    const CameraPose pose = endoscopic_.pose(state);
+    SlicePlane plane;
+    if (kind == SliceKind::Cross) {
+        const glm::dvec3 tangent = centerlineTangent(*study_, state.cameraIndex);
+        plane = slices_.crossPlane(pose.eye, tangent, glm::normalize(pose.focal - pose.eye),
+                                   pose.up, side, side);
+    } else {
+        plane = slices_.orthogonalPlane(kind, pose.eye, side, side);
+    }
+    planes_[static_cast<int>(kind)] = plane;
+    const glm::dvec2 p = plane.toPixel(pose.eye);
+    marker = QPointF(p.x, p.y);
+    return toQImage(slices_.render(plane));
+}
+
+int StudyViews::nearestCamera(const glm::dvec3& worldMm) const {
+    int best = 0;
+    double bestD = std::numeric_limits<double>::max();
+    for (size_t i = 0; i < study_->path.size(); ++i) {
+        const auto& p = study_->path[i].xyzMm;
+        const double d = glm::distance(worldMm, glm::dvec3(p[0], p[1], p[2]));
+        if (d < bestD) {
+            bestD = d;
+            best = static_cast<int>(i);
+        }
+    }
+    return best;
+}
+
+QImage toQImage(const RgbImage& image) {
+    QImage out(image.width, image.height, QImage::Format_RGB888);
+    for (int y = 0; y < image.height; ++y)
+        std::copy(image.row(y), image.row(y) + image.width * 3, out.scanLine(y));
+    return out;
+}
+
+} // namespace wvc

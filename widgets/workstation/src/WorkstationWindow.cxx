@@ -1,0 +1,362 @@
+#include "wvc/workstation/WorkstationWindow.h"
+
+#include "wvc/workstation/NavigationController.h"
+#include "wvc/workstation/SceneViewWidget.h"
+#include "wvc/workstation/ServePanel.h"
+#include "wvc/workstation/SliceImageWidget.h"
+#include "wvc/workstation/SnapshotExporter.h"
+#include "wvc/workstation/StudyOpener.h"
+#include "wvc/workstation/StudyViews.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QSettings>
+#include <QSlider>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include <glm/vec2.hpp>
+
+#include <cmath>
+
+namespace wvc {
+
+namespace {
+constexpr int kSliceSide = 320;
+const char* const kRecentKey = "recentStudies";
+} // namespace
+
+WorkstationWindow::WorkstationWindow(QWidget* parent)
+    : QMainWindow(parent), navigation_(new NavigationController(this)),
+      opener_(new StudyOpener(this)), exporter_(new SnapshotExporter(this)) {
+    setWindowTitle(tr("wvc workstation"));
+    buildViews();
+    buildToolBar();
+    serve_ = new ServePanel(this);
+    addDockWidget(Qt::RightDockWidgetArea, serve_);
+    serve_->hide();
+    buildMenus();
+    statusBar()->addPermanentWidget(position_ = new QLabel(this));
+    statusBar()->showMessage(tr("Open a scan or a study folder (File menu)"));
+    QSettings settings;
+    preset_ = settings.value("windowLevel", "colon").toString() == "abdomen"
+                  ? WindowLevelPreset::Abdomen
+                  : WindowLevelPreset::Colon;
+    connect(navigation_, &NavigationController::stateChanged, this, &WorkstationWindow::refresh);
+    connect(opener_, &StudyOpener::progress, this, &WorkstationWindow::onProgress);
+    connect(opener_, &StudyOpener::opened, this, &WorkstationWindow::showStudy);
+    connect(opener_, &StudyOpener::failed, this, &WorkstationWindow::fail);
+    connect(opener_, &StudyOpener::cancelled, this, [this] {
+        delete progress_;
+        progress_ = nullptr;
+        statusBar()->showMessage(tr("Preparation cancelled"));
+    });
+    resize(1280, 860);
+}
+
+WorkstationWindow::~WorkstationWindow() = default;
+
+void WorkstationWindow::buildViews() {
+    endoscopic_ = new SceneViewWidget(tr("Endoscopic"));
+    overview_ = new SceneViewWidget(tr("Overview"));
+    const char* titles[4] = {"Axial", "Coronal", "Sagittal", "Cross-section"};
+    auto* side = new QWidget;
+    auto* grid = new QGridLayout(side);
+    grid->setContentsMargins(0, 0, 0, 0);
+    grid->setSpacing(2);
+    for (int i = 0; i < 4; ++i) {
+        slices_[i] = new SliceImageWidget(tr(titles[i]));
+        grid->addWidget(slices_[i], i / 2, i % 2);
+        const auto kind = static_cast<SliceKind>(i);
+        connect(slices_[i], &SliceImageWidget::clicked, this,
+                [this, kind](QPointF p) { onSliceClicked(kind, p); });
+    }
+    grid->addWidget(overview_, 2, 0, 1, 2);
+    auto* splitter = new QSplitter(Qt::Horizontal);
+    splitter->addWidget(endoscopic_);
+    splitter->addWidget(side);
+    splitter->setStretchFactor(0, 3);
+    splitter->setStretchFactor(1, 2);
+    setCentralWidget(splitter);
+    connect(endoscopic_, &SceneViewWidget::dragged, this, [this](float dx, float dy, bool zoom) {
+        const int s = std::max(1, std::min(endoscopic_->width(), endoscopic_->height()));
+        zoom ? navigation_->zoom(dy, s, false) : navigation_->rotate(dx, dy, s, false);
+    });
+    connect(endoscopic_, &SceneViewWidget::wheelZoomed, this,
+            [this](int steps) { navigation_->zoom(-steps * 40.0f, 480, false); });
+    connect(overview_, &SceneViewWidget::dragged, this, [this](float dx, float dy, bool zoom) {
+        const int s = std::max(1, std::min(overview_->width(), overview_->height()));
+        zoom ? navigation_->zoom(dy, s, true) : navigation_->rotate(dx, dy, s, true);
+    });
+    connect(overview_, &SceneViewWidget::wheelZoomed, this,
+            [this](int steps) { navigation_->zoom(-steps * 40.0f, 480, true); });
+    connect(overview_, &SceneViewWidget::clicked, this, &WorkstationWindow::onOverviewClicked);
+}
+
+void WorkstationWindow::buildToolBar() {
+    QToolBar* bar = addToolBar(tr("Navigation"));
+    bar->setObjectName("navigationToolBar");
+    slider_ = new QSlider(Qt::Horizontal);
+    slider_->setObjectName("centerlineSlider");
+    slider_->setToolTip(tr("Position along the centerline (rectum to cecum)"));
+    slider_->setMinimumWidth(320);
+    speed_ = new QDoubleSpinBox;
+    speed_->setObjectName("speed");
+    speed_->setRange(0.5, 60.0);
+    speed_->setValue(5.0);
+    speed_->setSuffix(tr(" fps"));
+    speed_->setToolTip(tr("Fly-through speed"));
+    connect(slider_, &QSlider::valueChanged, navigation_, &NavigationController::jumpTo);
+    connect(speed_, QOverload<double>::of(&QDoubleSpinBox::valueChanged), navigation_,
+            &NavigationController::setSpeed);
+    bar->addWidget(new QLabel(tr(" Speed ")));
+    bar->addWidget(speed_);
+    bar->addSeparator();
+    bar->addWidget(slider_);
+}
+
+void WorkstationWindow::buildMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(
+        tr("Open &scan file..."), this, [this] { chooseAndOpen(false); }, QKeySequence::Open);
+    file->addAction(
+        tr("Open &folder (DICOM or study)..."), this, [this] { chooseAndOpen(true); },
+        QKeySequence(tr("Ctrl+Shift+O")));
+    recentMenu_ = file->addMenu(tr("&Recent studies"));
+    rebuildRecentMenu();
+    file->addSeparator();
+    file->addAction(
+        tr("Export &view snapshot..."), exporter_, [this] { exporter_->exportViewSnapshot(); },
+        QKeySequence(tr("Ctrl+E")));
+    file->addAction(
+        tr("Export &composed frame..."), exporter_, [this] { exporter_->exportComposedFrame(); },
+        QKeySequence(tr("Ctrl+Shift+E")));
+    file->addAction(
+        tr("Export fly-through &sequence..."), exporter_, [this] { exporter_->exportSequence(); },
+        QKeySequence(tr("Ctrl+Alt+E")));
+    file->addSeparator();
+    file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+
+    QMenu* nav = menuBar()->addMenu(tr("&Navigate"));
+    auto* play = nav->addAction(tr("&Play / pause"), navigation_,
+                                &NavigationController::togglePlaying, QKeySequence(Qt::Key_Space));
+    nav->addAction(tr("&Direction forward / backward"), navigation_,
+                   &NavigationController::toggleDirection, QKeySequence(Qt::Key_D));
+    nav->addAction(tr("&Flip view 180 degrees"), navigation_, &NavigationController::flip,
+                   QKeySequence(Qt::Key_F));
+    nav->addAction(
+        tr("Step &ahead"), navigation_, [this] { navigation_->step(1); },
+        QKeySequence(Qt::Key_Right));
+    nav->addAction(
+        tr("Step &back"), navigation_, [this] { navigation_->step(-1); },
+        QKeySequence(Qt::Key_Left));
+    nav->addAction(
+        tr("Step 10 ahead"), navigation_, [this] { navigation_->step(10); },
+        QKeySequence(Qt::Key_PageDown));
+    nav->addAction(
+        tr("Step 10 back"), navigation_, [this] { navigation_->step(-10); },
+        QKeySequence(Qt::Key_PageUp));
+    nav->addAction(
+        tr("Faster"), this, [this] { speed_->setValue(speed_->value() * 1.5); },
+        QKeySequence(Qt::Key_Plus));
+    nav->addAction(
+        tr("Slower"), this, [this] { speed_->setValue(speed_->value() / 1.5); },
+        QKeySequence(Qt::Key_Minus));
+    nav->addAction(tr("&Reset look-around and zoom"), navigation_, &NavigationController::resetView,
+                   QKeySequence(Qt::Key_R));
+    connect(navigation_, &NavigationController::playingChanged, play,
+            [play](bool on) { play->setText(on ? tr("&Pause") : tr("&Play")); });
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(
+        tr("Window/level: &colon (W1500 L-600)"), this,
+        [this] { setPreset(WindowLevelPreset::Colon); }, QKeySequence(Qt::Key_1));
+    view->addAction(
+        tr("Window/level: &abdomen (W400 L40)"), this,
+        [this] { setPreset(WindowLevelPreset::Abdomen); }, QKeySequence(Qt::Key_2));
+    view->addAction(serve_->toggleViewAction());
+    serve_->toggleViewAction()->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard shortcuts"), this, &WorkstationWindow::showShortcuts,
+                    QKeySequence::HelpContents);
+}
+
+void WorkstationWindow::openPath(const QString& path) {
+    if (opener_->isBusy()) {
+        statusBar()->showMessage(tr("Still preparing the previous study"));
+        return;
+    }
+    navigation_->setPlaying(false);
+    statusBar()->showMessage(tr("Opening %1 ...").arg(path));
+    opener_->open(path);
+}
+
+void WorkstationWindow::chooseAndOpen(bool folder) {
+    QSettings settings;
+    const QString start = settings.value("lastOpenDir").toString();
+    const QString path =
+        folder ? QFileDialog::getExistingDirectory(this, tr("Open a DICOM or study folder"), start)
+               : QFileDialog::getOpenFileName(
+                     this, tr("Open a CT scan"), start,
+                     tr("CT volumes (*.nii *.nii.gz *.mha *.mhd *.nrrd *.nhdr *.vti);;All (*)"));
+    if (path.isEmpty())
+        return;
+    settings.setValue("lastOpenDir", QFileInfo(path).absolutePath());
+    openPath(path);
+}
+
+void WorkstationWindow::onProgress(const QString& stage, int index, double fraction) {
+    if (!progress_) {
+        progress_ = new QProgressDialog(tr("Preparing the study..."), tr("Cancel"), 0, 500, this);
+        progress_->setWindowTitle(tr("Preparing"));
+        progress_->setMinimumDuration(0);
+        progress_->setWindowModality(Qt::WindowModal);
+        connect(progress_, &QProgressDialog::canceled, opener_, &StudyOpener::cancel);
+    }
+    progress_->setLabelText(tr("Stage %1 of 5: %2").arg(index).arg(stage));
+    progress_->setValue(std::max(0, index - 1) * 100 + static_cast<int>(fraction * 100.0));
+}
+
+void WorkstationWindow::showStudy(std::shared_ptr<const Study> study, const QString& folder) {
+    delete progress_;
+    progress_ = nullptr;
+    endoscopic_->setRenderer(nullptr);
+    overview_->setRenderer(nullptr);
+    views_ = std::make_unique<StudyViews>(std::move(study));
+    views_->slices().setPreset(preset_);
+    studyFolder_ = folder;
+    endoscopic_->setRenderer(views_->endoscopic().renderer());
+    overview_->setRenderer(views_->overview().renderer());
+    const int count = views_->study().info.cameraCount;
+    slider_->blockSignals(true);
+    slider_->setRange(0, std::max(0, count - 1));
+    slider_->blockSignals(false);
+    rememberRecent(folder);
+    setWindowTitle(tr("wvc workstation - %1").arg(QFileInfo(folder).fileName()));
+    statusBar()->showMessage(tr("Study %1: %2 camera positions, %3 mm of centerline")
+                                 .arg(folder)
+                                 .arg(count)
+                                 .arg(views_->study().info.centerlineLengthMm, 0, 'f', 0));
+    navigation_->reset(count);
+    emit studyOpened(folder);
+}
+
+void WorkstationWindow::refresh(const NavigationState& state) {
+    if (!views_)
+        return;
+    views_->apply(state);
+    for (int i = 0; i < 4; ++i) {
+        QPointF marker;
+        const QImage img =
+            views_->renderSlice(static_cast<SliceKind>(i), state, kSliceSide, marker);
+        slices_[i]->showSlice(img, marker);
+    }
+    endoscopic_->renderNow();
+    overview_->renderNow();
+    slider_->blockSignals(true);
+    slider_->setValue(state.cameraIndex);
+    slider_->blockSignals(false);
+    const auto& p = views_->study().path[state.cameraIndex];
+    position_->setText(tr("camera %1 / %2   %3   radius %4 mm")
+                           .arg(state.cameraIndex)
+                           .arg(views_->study().path.size())
+                           .arg(state.direction > 0 ? tr("forward") : tr("backward"))
+                           .arg(p.radiusMm, 0, 'f', 1));
+    emit viewsUpdated();
+}
+
+void WorkstationWindow::onSliceClicked(SliceKind kind, QPointF pixel) {
+    if (!views_)
+        return;
+    const glm::dvec3 world = views_->lastPlane(kind).toWorld(glm::dvec2(pixel.x(), pixel.y()));
+    navigation_->jumpTo(views_->nearestCamera(world));
+}
+
+void WorkstationWindow::onOverviewClicked(QPoint pos) {
+    if (!views_)
+        return;
+    const auto points =
+        views_->overview().projectCenterline(overview_->width(), overview_->height());
+    int best = -1;
+    double bestD = 1e300;
+    for (size_t i = 0; i < points.size(); ++i) {
+        const double d = std::hypot(points[i].x - pos.x(), points[i].y - pos.y());
+        if (d < bestD) {
+            bestD = d;
+            best = static_cast<int>(i);
+        }
+    }
+    if (best >= 0 && bestD < 40.0)
+        navigation_->jumpTo(best);
+}
+
+void WorkstationWindow::setPreset(WindowLevelPreset preset) {
+    preset_ = preset;
+    QSettings().setValue("windowLevel", preset == WindowLevelPreset::Abdomen ? "abdomen" : "colon");
+    if (views_) {
+        views_->slices().setPreset(preset);
+        refresh(navigation_->state());
+    }
+}
+
+void WorkstationWindow::rememberRecent(const QString& path) {
+    QSettings settings;
+    QStringList recent = settings.value(kRecentKey).toStringList();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > 8)
+        recent.removeLast();
+    settings.setValue(kRecentKey, recent);
+    rebuildRecentMenu();
+}
+
+void WorkstationWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList recent = QSettings().value(kRecentKey).toStringList();
+    for (const QString& path : recent)
+        recentMenu_->addAction(path, this, [this, path] { openPath(path); });
+    recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+void WorkstationWindow::showShortcuts() {
+    QString text = "<table>";
+    for (QAction* menu : menuBar()->actions())
+        for (QAction* a : menu->menu() ? menu->menu()->actions() : QList<QAction*>{})
+            if (!a->shortcut().isEmpty())
+                text += QString("<tr><td><b>%1</b></td><td>%2</td></tr>")
+                            .arg(a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(),
+                                 a->text().remove('&').toHtmlEscaped());
+    text += "<tr><td><b>drag</b></td><td>look around (endoscopic) / orbit (overview)</td></tr>"
+            "<tr><td><b>right drag, wheel</b></td><td>zoom</td></tr>"
+            "<tr><td><b>click</b></td><td>jump to the nearest centerline position (slices, "
+            "overview)</td></tr></table>";
+    QMessageBox::information(this, tr("Keyboard shortcuts"), text);
+}
+
+void WorkstationWindow::fail(const QString& message) {
+    delete progress_;
+    progress_ = nullptr;
+    statusBar()->showMessage(message);
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("wvc"), message, QMessageBox::Ok, this);
+    box->setObjectName("errorMessage");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+}
+
+void WorkstationWindow::closeEvent(QCloseEvent* event) {
+    navigation_->setPlaying(false);
+    if (serve_)
+        serve_->stopServing();
+    event->accept();
+}
+
+} // namespace wvc
