@@ -39,6 +39,7 @@ struct CodecFigures {
     std::string codec;
     int width = 0, height = 0, frames = 0;
     double encodeMs = 0, decodeMs = 0, bytes = 0, psnrShown = 0, psnrDecoded = 0;
+    double psnrDecodedMin = 1e9; ///< worst frame
 };
 
 int usage() {
@@ -149,7 +150,9 @@ CodecFigures measure(wvc::CodecId id, const CodecBenchOptions& o,
         f.decodeMs += msSince(t0) / o.repeat;
         f.bytes += static_cast<double>(payload.size());
         f.psnrShown += wvc::psnr(frame, wvc::quantizeRgb565(decoded));
-        f.psnrDecoded += wvc::psnr(frame, decoded);
+        const double decodedPsnr = wvc::psnr(frame, decoded);
+        f.psnrDecoded += decodedPsnr;
+        f.psnrDecodedMin = std::min(f.psnrDecodedMin, decodedPsnr);
     }
     const double n = static_cast<double>(frames.size());
     f.encodeMs /= n;
@@ -165,12 +168,17 @@ void printTable(const std::vector<CodecFigures>& all, const CodecBenchOptions& o
                 o.params.jpegQuality, wvc::subsamplingName(o.params.subsampling),
                 o.params.zlibLevel, o.repeat,
                 o.framesDir.empty() ? "synthetic" : o.framesDir.c_str());
-    std::printf("%-9s %-8s %6s %10s %10s %10s %8s %11s %11s\n", "codec", "size", "frames",
-                "encode ms", "decode ms", "bytes", "bits/px", "PSNR565 dB", "PSNR dB");
+    std::printf("%-9s %-8s %6s %10s %10s %10s %8s %11s %9s %9s\n", "codec", "size", "frames",
+                "encode ms", "decode ms", "bytes", "bits/px", "PSNR565 dB", "PSNR dB", "min dB");
     for (const auto& f : all)
-        std::printf("%-9s %3dx%-4d %6d %10.2f %10.2f %10.0f %8.3f %11.2f %11.2f\n", f.codec.c_str(),
-                    f.width, f.height, f.frames, f.encodeMs, f.decodeMs, f.bytes,
-                    f.bytes * 8.0 / (double(f.width) * f.height), f.psnrShown, f.psnrDecoded);
+        std::printf("%-9s %3dx%-4d %6d %10.2f %10.2f %10.0f %8.3f %11.2f %9.2f %9.2f\n",
+                    f.codec.c_str(), f.width, f.height, f.frames, f.encodeMs, f.decodeMs, f.bytes,
+                    f.bytes * 8.0 / (double(f.width) * f.height), f.psnrShown, f.psnrDecoded,
+                    f.psnrDecodedMin);
+    std::printf("PSNR565: the decoded frame as a 16-bit client shows it (RGB565) against the "
+                "server's image;\nPSNR, min dB: the decoded frame itself (mean, worst frame); "
+                "identical channels count %.0f dB.\n",
+                wvc::kPsnrIdenticalDb);
 }
 
 void printJson(const std::vector<CodecFigures>& all, const CodecBenchOptions& o) {
@@ -190,7 +198,8 @@ void printJson(const std::vector<CodecFigures>& all, const CodecBenchOptions& o)
                                 {"decode_ms", f.decodeMs},
                                 {"bytes", f.bytes},
                                 {"psnr_rgb565_db", f.psnrShown},
-                                {"psnr_decoded_db", f.psnrDecoded}});
+                                {"psnr_decoded_db", f.psnrDecoded},
+                                {"psnr_decoded_min_db", f.psnrDecodedMin}});
     std::cout << j.dump(2) << "\n";
 }
 

@@ -10,5 +10,5 @@ if(WVC_PHANTOM_SOURCES)
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
     VTK::ImagingCore VTK::ImagingStencil VTK::IOImage VTK::IOLegacy
     VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling
-    PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+    PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads)
 endif()

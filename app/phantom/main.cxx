@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace {
 
@@ -60,6 +62,17 @@ Arguments parseArguments(int argc, char** argv) {
     return a;
 }
 
+/// Fails early (before the phantom is built) when the output's folder is not writable.
+void checkOutputFolder(const std::string& output) {
+    const auto slash = output.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? "." : output.substr(0, slash + 1);
+    struct stat st;
+    if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+        throw wvc::IoError("cannot write " + output + ": folder " + dir + " does not exist");
+    if (::access(dir.c_str(), W_OK) != 0)
+        throw wvc::IoError("cannot write " + output + ": folder " + dir + " is not writable");
+}
+
 int run(int argc, char** argv) {
     const Arguments args = parseArguments(argc, argv);
     if (args.help) {
@@ -68,6 +81,7 @@ int run(int argc, char** argv) {
     }
     if (!endsWith(args.output, ".nii") && !endsWith(args.output, ".nii.gz"))
         throw wvc::InputError("output must end in .nii.gz or .nii: " + args.output);
+    checkOutputFolder(args.output);
     const auto t0 = std::chrono::steady_clock::now();
     const wvc::Phantom phantom = wvc::generatePhantom(args.options);
     const auto t1 = std::chrono::steady_clock::now();

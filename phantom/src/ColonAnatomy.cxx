@@ -22,17 +22,31 @@ struct BasePoint {
     int segment;
 };
 const BasePoint kBasePath[] = {
-    {0, 28, -150, kRectum},           {0, 32, -122, kRectum},
-    {2, 24, -96, kSigmoid},           {-16, 0, -82, kSigmoid},
-    {-6, -34, -72, kSigmoid},         {28, -42, -82, kSigmoid},
-    {55, -18, -88, kSigmoid},         {76, 14, -66, kDescending},
-    {90, 34, -40, kDescending},       {95, 40, 0, kDescending},
-    {95, 38, 48, kSplenicFlexure},    {88, 24, 90, kSplenicFlexure},
-    {68, -8, 106, kTransverse},       {40, -55, 88, kTransverse},
-    {0, -70, 66, kTransverse},        {-40, -55, 84, kHepaticFlexure},
-    {-74, -14, 100, kHepaticFlexure}, {-92, 20, 82, kAscending},
-    {-95, 32, 40, kAscending},        {-95, 30, 0, kCecum},
-    {-88, 20, -40, kCecum},           {-80, 10, -62, kCecum},
+    {0, 28, -150, kRectum},
+    {0, 32, -122, kRectum},
+    {2, 24, -96, kSigmoid},
+    {-16, 0, -84, kSigmoid},
+    {-14, -34, -76, kSigmoid},
+    {-2, -48, -50, kSigmoid},
+    {30, -45, -42, kSigmoid},
+    {46, -30, -70, kSigmoid},
+    {40, -18, -100, kSigmoid},
+    {64, 0, -108, kSigmoid},
+    {82, 22, -80, kDescending},
+    {92, 36, -45, kDescending},
+    {95, 40, 0, kDescending},
+    {95, 38, 48, kSplenicFlexure},
+    {88, 24, 90, kSplenicFlexure},
+    {68, -8, 106, kTransverse},
+    {40, -55, 88, kTransverse},
+    {0, -75, 60, kTransverse},
+    {-40, -55, 84, kHepaticFlexure},
+    {-74, -14, 100, kHepaticFlexure},
+    {-92, 20, 82, kAscending},
+    {-95, 32, 40, kAscending},
+    {-95, 30, 0, kCecum},
+    {-88, 20, -40, kCecum},
+    {-80, 10, -62, kCecum},
 };
 const double kSegmentRadius[kSegmentCount] = {21, 13.5, 16, 17, 19, 19, 21, 23.5};
 
@@ -63,15 +77,30 @@ bool keepsClearOfItself(const std::vector<PathSample>& s, double wallMm) {
     return true;
 }
 
-bool keepsClearOfBody(const PathSample& p, double outer) {
-    const double dxSpine = p.p.x;
+/// Every bend's radius of curvature (from tangents 4 mm apart) is at least 85% of the
+/// tube radius, so the path stays central and the tube does not fold over itself.
+bool bendsGently(const std::vector<PathSample>& s) {
+    const std::size_t stride = 4;
+    for (std::size_t i = stride; i + stride < s.size(); ++i) {
+        const double turn = (s[i + stride].tangent - s[i - stride].tangent).norm();
+        const double ds = s[i + stride].s - s[i - stride].s;
+        if (turn * 0.85 * s[i].radiusMm > ds)
+            return false;
+    }
+    return true;
+}
+
+/// The lumen and wall stay clear of the spine and the lungs and inside the volume; wall
+/// and pericolic fat stay inside the body's soft-tissue interior.
+bool keepsClearOfBody(const PathSample& p, double wallMm, double haloMm) {
+    const double tube = p.radiusMm + wallMm;
     const double dySpine = p.p.y - BodyModel::kVertebraY;
-    const double spineClear = BodyModel::kVertebraRadius + outer + 4;
-    if (dxSpine * dxSpine + dySpine * dySpine < spineClear * spineClear)
+    const double spineClear = BodyModel::kVertebraRadius + tube + 2;
+    if (p.p.x * p.p.x + dySpine * dySpine < spineClear * spineClear)
         return false;
-    if (!BodyModel::insideInterior(p.p.x, p.p.y, outer + 3))
+    if (!BodyModel::insideInterior(p.p.x, p.p.y, tube + haloMm + 2))
         return false;
-    return p.p.z + outer < BodyModel::lungFloorMinZ() - 6 && p.p.z - outer > -172;
+    return p.p.z + tube < BodyModel::lungFloorMinZ() - 8 && p.p.z - tube > -175;
 }
 
 std::vector<HaustralFold> placeFolds(PhantomRandom& rng, const ColonPath& path) {
@@ -230,9 +259,9 @@ const char* colonSegmentName(int segment) {
 
 bool colonPathIsValid(const ColonPath& path, double wallMm, double haloMm) {
     for (const PathSample& s : path.samples())
-        if (!keepsClearOfBody(s, s.radiusMm + wallMm + haloMm))
+        if (!keepsClearOfBody(s, wallMm, haloMm))
             return false;
-    return keepsClearOfItself(path.samples(), wallMm);
+    return bendsGently(path.samples()) && keepsClearOfItself(path.samples(), wallMm);
 }
 
 ColonAnatomy buildColonAnatomy(std::uint32_t seed) {

@@ -11,7 +11,7 @@
 
 namespace wvc {
 
-/// Segment indices along the path, rectum first.
+/// @brief Segment indices along the path, rectum first.
 enum ColonSegment : int {
     kRectum = 0,
     kSigmoid,
@@ -27,7 +27,7 @@ enum ColonSegment : int {
 /// Name of a segment ("rectum", "sigmoid", ...).
 const char* colonSegmentName(int segment);
 
-/// A ring-shaped inward ridge of soft tissue across the lumen.
+/// @brief A ring-shaped inward ridge of soft tissue across the lumen.
 struct HaustralFold {
     double s = 0;               ///< arc length of the ridge's crest
     double halfWidthMm = 1.5;   ///< half the thickness along the path
@@ -35,7 +35,7 @@ struct HaustralFold {
     double phase = 0;           ///< angle of the gentle 3-lobed modulation (radians)
 };
 
-/// A soft-tissue sphere on the wall.
+/// @brief A soft-tissue sphere on the wall.
 struct PolypSpec {
     int segment = 0;
     int sampleIndex = 0;
@@ -43,14 +43,14 @@ struct PolypSpec {
     Vec3 center;
 };
 
-/// A tagged-fluid pool over an arc-length range.
+/// @brief A tagged-fluid pool over an arc-length range.
 struct FluidPoolSpec {
     int segment = 0;
     int firstIndex = 0, lastIndex = 0;
     double fillFraction = 0.3;
 };
 
-/// An air sphere in the small bowel, not connected to the colon.
+/// @brief An air sphere in the small bowel, not connected to the colon.
 struct GasPocketSpec {
     Vec3 center;
     double radiusMm = 0;

@@ -8,6 +8,7 @@ namespace wvc {
 namespace {
 
 constexpr int kDensePerSpan = 400;
+constexpr double kSmoothingSigmaMm = 10.0;
 
 /// Centripetal Catmull-Rom point between p1 and p2 at u in [0, 1] (Barry-Goldman).
 Vec3 catmullRom(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, double u) {
@@ -55,7 +56,40 @@ ColonPath::ColonPath(const std::vector<PathControlPoint>& points, double stepMm)
         }
     }
     resample(dense, radius, segment);
+    smoothAndResample();
     computeFrames();
+}
+
+void ColonPath::smoothAndResample() {
+    // Gaussian smoothing along the arc length rounds off tight bends between control points;
+    // ends are extended by point reflection so that they keep their direction.
+    const int n = static_cast<int>(samples_.size());
+    const int radius = static_cast<int>(std::ceil(3 * kSmoothingSigmaMm / step_));
+    std::vector<double> w(radius + 1);
+    for (int d = 0; d <= radius; ++d)
+        w[d] = std::exp(-0.5 * std::pow(d * step_ / kSmoothingSigmaMm, 2));
+    const auto at = [&](int i) {
+        if (i < 0)
+            return samples_[0].p * 2.0 - samples_[std::min(-i, n - 1)].p;
+        if (i >= n)
+            return samples_[n - 1].p * 2.0 - samples_[std::max(2 * (n - 1) - i, 0)].p;
+        return samples_[i].p;
+    };
+    std::vector<Vec3> smooth(n);
+    std::vector<double> radiusMm(n);
+    std::vector<int> segment(n);
+    for (int i = 0; i < n; ++i) {
+        Vec3 acc = at(i) * w[0];
+        double total = w[0];
+        for (int d = 1; d <= radius; ++d) {
+            acc = acc + (at(i - d) + at(i + d)) * w[d];
+            total += 2 * w[d];
+        }
+        smooth[i] = acc * (1.0 / total);
+        radiusMm[i] = samples_[i].radiusMm;
+        segment[i] = samples_[i].segment;
+    }
+    resample(smooth, radiusMm, segment);
 }
 
 void ColonPath::resample(const std::vector<Vec3>& dense, const std::vector<double>& radius,

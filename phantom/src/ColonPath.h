@@ -10,7 +10,7 @@
 
 namespace wvc {
 
-/// A control point of the path: position (LPS mm), tube radius and the segment that the
+/// @brief A control point of the path: position (LPS mm), tube radius and the segment that the
 /// path enters at this point.
 struct PathControlPoint {
     Vec3 p;
@@ -18,7 +18,7 @@ struct PathControlPoint {
     int segment = 0;
 };
 
-/// A sample of the resampled path.
+/// @brief A sample of the resampled path.
 struct PathSample {
     Vec3 p;                         ///< position on the path (mm)
     double s = 0;                   ///< arc length from the first sample (mm)
@@ -45,6 +45,7 @@ public:
 private:
     void resample(const std::vector<Vec3>& dense, const std::vector<double>& radius,
                   const std::vector<int>& segment);
+    void smoothAndResample();
     void computeFrames();
 
     std::vector<PathSample> samples_;

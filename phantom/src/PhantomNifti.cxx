@@ -3,6 +3,8 @@
 #include "wvc/core/AtomicFile.h"
 #include "wvc/core/Error.h"
 
+#include <vtkCallbackCommand.h>
+#include <vtkExecutive.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNIFTIImageReader.h>
 #include <vtkNIFTIImageWriter.h>
@@ -11,6 +13,8 @@
 #include <cmath>
 #include <cstdio>
 #include <sys/stat.h>
+#include <vector>
+#include <zlib.h>
 
 namespace wvc {
 
@@ -45,6 +49,54 @@ bool isPhantomRotation(vtkMatrix4x4* m) {
     return true;
 }
 
+void keepError(vtkObject*, unsigned long, void* clientData, void* callData) {
+    auto* message = static_cast<std::string*>(clientData);
+    if (message->empty() && callData)
+        *message = static_cast<const char*>(callData);
+}
+
+/// Routes the VTK errors of `algorithm` and its executive into `message` (instead of the
+/// output window), so a failure becomes one exception with one clear line.
+void captureErrors(vtkAlgorithm* algorithm, vtkCallbackCommand* callback, std::string* message) {
+    callback->SetCallback(keepError);
+    callback->SetClientData(message);
+    algorithm->AddObserver(vtkCommand::ErrorEvent, callback);
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, callback);
+}
+
+/// The last line of a VTK error text, without the object prefix.
+std::string shortText(const std::string& message) {
+    std::string text = message;
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+        text.pop_back();
+    const auto colon = text.rfind("): ");
+    return colon == std::string::npos ? text : text.substr(colon + 3);
+}
+
+/// Compresses `src` into the gzip file `dst` at level 1 (noisy CT barely compresses better
+/// at higher levels, which cost four times the time). Throws IoError.
+void gzipFile(const std::string& src, const std::string& dst) {
+    std::FILE* in = std::fopen(src.c_str(), "rb");
+    gzFile out = in ? gzopen(dst.c_str(), "wb1") : nullptr;
+    bool ok = in && out;
+    std::vector<char> buffer(1 << 20);
+    while (ok) {
+        const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), in);
+        if (n == 0)
+            break;
+        ok = gzwrite(out, buffer.data(), static_cast<unsigned>(n)) == static_cast<int>(n);
+    }
+    ok = ok && !std::ferror(in);
+    if (in)
+        std::fclose(in);
+    if (out)
+        ok = gzclose(out) == Z_OK && ok;
+    if (!ok) {
+        std::remove(dst.c_str());
+        throw IoError("cannot write " + dst);
+    }
+}
+
 bool fileExists(const std::string& path) {
     struct stat st;
     return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
@@ -73,8 +125,12 @@ void PhantomNifti::write(vtkImageData* image, const std::string& path) {
     vtkNew<vtkImageData> atZero;
     atZero->ShallowCopy(image);
     atZero->SetOrigin(0, 0, 0);
-    const std::string tmp = temporaryPathBeside(path) + extensionOf(path);
+    // VTK writes the plain .nii; a .nii.gz is then compressed here, at a faster level.
+    const std::string tmp = temporaryPathBeside(path) + ".nii";
     vtkNew<vtkNIFTIImageWriter> writer;
+    vtkNew<vtkCallbackCommand> callback;
+    std::string vtkMessage;
+    captureErrors(writer, callback, &vtkMessage);
     writer->SetInputData(atZero);
     writer->SetFileName(tmp.c_str());
     auto ras = rasMatrix(origin);
@@ -84,22 +140,39 @@ void PhantomNifti::write(vtkImageData* image, const std::string& path) {
     writer->Write();
     if (writer->GetErrorCode() != 0 || !fileExists(tmp)) {
         std::remove(tmp.c_str());
+        throw IoError("cannot write " + path +
+                      (vtkMessage.empty() ? std::string() : ": " + shortText(vtkMessage)));
+    }
+    if (extensionOf(path) == ".nii") {
+        commitAtomically(tmp, path);
+        return;
+    }
+    const std::string tmpGz = tmp + ".gz";
+    try {
+        gzipFile(tmp, tmpGz);
+    } catch (const IoError&) {
+        std::remove(tmp.c_str());
         throw IoError("cannot write " + path);
     }
-    commitAtomically(tmp, path);
+    std::remove(tmp.c_str());
+    commitAtomically(tmpGz, path);
 }
 
 vtkSmartPointer<vtkImageData> PhantomNifti::read(const std::string& path) {
     if (!fileExists(path))
         throw IoError("cannot read " + path + ": no such file");
     vtkNew<vtkNIFTIImageReader> reader;
+    vtkNew<vtkCallbackCommand> callback;
+    std::string vtkMessage;
+    captureErrors(reader, callback, &vtkMessage);
     if (!reader->CanReadFile(path.c_str()))
         throw InputError("not a NIfTI file: " + path);
     reader->SetFileName(path.c_str());
     reader->Update();
     vtkImageData* out = reader->GetOutput();
     if (reader->GetErrorCode() != 0 || !out || out->GetNumberOfPoints() == 0)
-        throw IoError("cannot read " + path);
+        throw IoError("cannot read " + path +
+                      (vtkMessage.empty() ? std::string() : ": " + shortText(vtkMessage)));
     vtkMatrix4x4* q = reader->GetQFormMatrix();
     if (!q || !isPhantomRotation(q))
         throw InputError("not a wvc phantom volume (unexpected orientation): " + path);

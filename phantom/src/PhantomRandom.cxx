@@ -33,18 +33,4 @@ double PhantomRandom::normal() {
     return r * std::cos(kTwoPi * u2);
 }
 
-float PhantomRandom::normalFast() {
-    if (haveSpareFast_) {
-        haveSpareFast_ = false;
-        return spareFast_;
-    }
-    const float u1 = ((engine_() >> 8) + 1.0f) * (1.0f / 16777216.0f); // (0, 1]
-    const float u2 = (engine_() >> 8) * (1.0f / 16777216.0f);
-    const float r = std::sqrt(-2.0f * std::log(u1));
-    const float a = 6.2831853f * u2;
-    spareFast_ = r * std::sin(a);
-    haveSpareFast_ = true;
-    return r * std::cos(a);
-}
-
 } // namespace wvc

@@ -21,15 +21,11 @@ public:
     int uniformInt(int lo, int hi);
     /// Standard normal (Box-Muller; the second value of each pair is kept for the next call).
     double normal();
-    /// Fast single-precision standard normal for noise (Box-Muller on 24-bit uniforms).
-    float normalFast();
 
 private:
     std::mt19937 engine_;
     bool haveSpare_ = false;
     double spare_ = 0;
-    bool haveSpareFast_ = false;
-    float spareFast_ = 0;
 };
 
 } // namespace wvc

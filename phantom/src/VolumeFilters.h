@@ -14,7 +14,8 @@ class VolumeFilters {
 public:
     /// Blurs with a Gaussian of `sigma` voxels per axis (0 skips an axis).
     static void gaussianBlur(std::int16_t* data, const VolumeGrid& grid, const Vec3& sigma);
-    /// Adds N(0, sigmaHu) noise from a seeded stream and clamps to [-1024, 3071].
+    /// Adds N(0, sigmaHu) noise from a seeded mt19937 stream (through a 65536-entry table of
+    /// normal quantiles) and clamps to [-1024, 3071].
     static void addNoise(std::int16_t* data, std::size_t count, double sigmaHu, std::uint32_t seed);
 };
 

@@ -1,1 +1,20 @@
-# remote/server: (owned by its issue; empty until written)
+# wvc_server: sessions, the two channels on one port, the command thread, the shared render
+# worker (round-robin, backpressure), series + rollback, intermediate frames, token and TLS.
+# Qt Core + Network; frames come only through wvc::FrameSource, so no VTK here.
+add_library(wvc_server STATIC
+  src/ChannelListener.cxx
+  src/ClientSession.cxx
+  src/CommandPlanner.cxx
+  src/CommandProcessor.cxx
+  src/Connection.cxx
+  src/FrameEncoder.cxx
+  src/RenderScheduler.cxx
+  src/RenderWorker.cxx
+  src/StreamServer.cxx
+  src/StreamServerCore.cxx
+  src/StreamServerSessions.cxx)
+target_include_directories(wvc_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(wvc_server PUBLIC wvc_protocol wvc_core Qt5::Core Qt5::Network
+  PRIVATE wvc_codecs)
+target_compile_features(wvc_server PUBLIC cxx_std_17)

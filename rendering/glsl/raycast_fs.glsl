@@ -24,6 +24,7 @@ uniform int u_maxIterations;
 uniform float u_opacityUnit;     // scalar opacity unit distance (mm)
 uniform vec2 u_tfRange;          // HU at the first and last texel centre of u_tf
 uniform float u_tfSize;          // texels in u_tf
+uniform float u_firstVisibleHu;  // samples at or below this HU are transparent
 uniform float u_ambient;
 uniform float u_diffuse;
 uniform float u_specular;
@@ -92,37 +93,61 @@ void main()
   if (tEnter > tExit)
     discard;
 
+  // Two phases per stretch of the ray, so that neighbouring rays (which the GPU or llvmpipe
+  // runs in lockstep) do not pay for each other's shading: search for the first sample that
+  // can be visible (jumping by the distance field where allowed), then composite the visible
+  // run, back to searching at the next transparent sample.
   vec4 acc = vec4(0.0);
   float hitT = -1.0;
   int k = 0;
-  for (int it = 0; it < u_maxIterations; ++it)
+  int budget = u_maxIterations;
+  while (budget > 0 && acc.a < 0.99)
   {
-    float t = tEnter + float(k) * u_step;
-    if (t > tExit)
-      break;
-    vec3 p = o + t * d;
-    if (u_skipping != 0)
+    bool found = false;
+    for (; budget > 0; --budget)
     {
-      float jump = wallDistanceMm(p) - u_skipMargin;
-      if (jump >= u_step)
+      vec3 p = o + (tEnter + float(k) * u_step) * d;
+      if (tEnter + float(k) * u_step > tExit)
+        break;
+      if (u_skipping != 0)
       {
-        k += int(jump / u_step);
-        continue;
+        float jump = wallDistanceMm(p) - u_skipMargin;
+        if (jump >= u_step)
+        {
+          k += int(jump / u_step);
+          continue;
+        }
       }
+      if (sampleHu(p) > u_firstVisibleHu)
+      {
+        found = true;
+        break;
+      }
+      k += 1;
     }
-    vec4 c = classify(sampleHu(p));
-    if (c.a > 0.0)
+    if (!found)
+      break;
+    for (; budget > 0; --budget)
     {
+      float t = tEnter + float(k) * u_step;
+      if (t > tExit)
+        break;
+      vec3 p = o + t * d;
+      vec4 c = classify(sampleHu(p));
+      if (c.a <= 0.0)
+        break;
       float a = 1.0 - pow(1.0 - min(c.a, 0.9999), u_step / u_opacityUnit);
       vec3 rgb = shade(p, c.rgb, rayDir);
       acc.rgb += (1.0 - acc.a) * a * rgb;
       acc.a += (1.0 - acc.a) * a;
       if (hitT < 0.0 && acc.a >= 0.5)
         hitT = t;
+      k += 1;
       if (acc.a >= 0.99)
         break;
     }
-    k += 1;
+    if (tEnter + float(k) * u_step > tExit)
+      break;
   }
   if (acc.a <= 0.0)
     discard;

@@ -7,5 +7,5 @@ out vec2 ndcXY;
 void main()
 {
   gl_Position = vec4(ndCoordIn.xy, 0.0, 1.0);
-  ndcXY = ndCoordIn.xy;
+  ndcXY = 2.0 * texCoordIn - 1.0; // texCoordIn spans 0..1 where ndCoordIn spans -1..1
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 class vtkCamera;
+class vtkImageData;
 
 namespace wvc {
 
@@ -26,6 +27,14 @@ public:
     static std::vector<Run> visibleRuns(const std::vector<glm::dvec3>& points, vtkCamera* camera,
                                         int width, int height, const std::vector<float>& depths,
                                         double toleranceMm);
+
+    /// Depths for mappers that do not write the depth buffer (VTK's stock GPU mapper): for
+    /// each pixel on which a point of `points` projects, the window depth of the first
+    /// non-lumen voxel on the straight line from the camera to that point (1 where the line
+    /// stays in the lumen), found by marching the lumen mask in half-voxel steps; other pixels
+    /// stay 1. Feed the result to visibleRuns().
+    static std::vector<float> lumenDepths(const std::vector<glm::dvec3>& points, vtkCamera* camera,
+                                          int width, int height, vtkImageData* lumen);
 };
 
 } // namespace wvc

@@ -141,6 +141,7 @@ void DistanceFieldRayCastMapper::setUniforms(vtkRenderer* renderer, vtkVolume* v
     const float tfRange[2] = {float(range[0]), float(range[1])};
     p->SetUniform2f("u_tfRange", tfRange);
     p->SetUniformf("u_tfSize", float(RayCastTextures::kTransferSize));
+    p->SetUniformf("u_firstVisibleHu", float(textures_->firstVisibleHu()));
     const bool shade = property->GetShade(0) != 0;
     p->SetUniformf("u_ambient", shade ? float(property->GetAmbient(0)) : 1.0f);
     p->SetUniformf("u_diffuse", shade ? float(property->GetDiffuse(0)) : 0.0f);

@@ -53,6 +53,18 @@ std::vector<unsigned short> ctTexels(vtkDataArray* scalars) {
     return texels;
 }
 
+/// HU of the last texel of the table's leading zero-opacity run (linear filtering between two
+/// zero texels stays zero); -1e30 when the first texel is already visible.
+double leadingTransparentHu(const std::vector<float>& alpha, const std::array<double, 2>& range) {
+    size_t first = 0;
+    while (first < alpha.size() && alpha[first] <= 0.0f)
+        ++first;
+    if (first == 0)
+        return -1e30;
+    const double perTexel = (range[1] - range[0]) / double(alpha.size() - 1);
+    return range[0] + double(first - 1) * perTexel;
+}
+
 } // namespace
 
 RayCastTextures::RayCastTextures() = default;
@@ -151,6 +163,7 @@ bool RayCastTextures::updateTransferFunction(vtkOpenGLRenderWindow* window,
         std::copy(&rgb[3 * i], &rgb[3 * i] + 3, &rgba[4 * i]);
         rgba[4 * i + 3] = std::clamp(alpha[i], 0.0f, 1.0f);
     }
+    firstVisibleHu_ = leadingTransparentHu(alpha, transferRange_);
     if (transfer_)
         transfer_->ReleaseGraphicsResources(window);
     transfer_ = newTexture(window, true);

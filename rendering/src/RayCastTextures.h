@@ -38,6 +38,9 @@ public:
 
     bool hasDistance() const { return distance_ != nullptr; }
     std::array<double, 2> transferRange() const { return transferRange_; }
+    /// The highest HU of the transfer function's leading run of zero opacity: every sample
+    /// at or below it classifies as fully transparent.
+    double firstVisibleHu() const { return firstVisibleHu_; }
     const std::string& error() const { return error_; }
 
     /// Binds all textures to texture units; unit() gives each one's unit while active.
@@ -60,6 +63,7 @@ private:
     vtkTimeStamp ctTime_, distanceTime_, transferTime_;
     std::array<double, 2> transferRange_{{-1024.0, 3071.0}};
     std::array<double, 2> ctRange_{{-1024.0, 3071.0}};
+    double firstVisibleHu_ = -1e30;
     std::string error_;
 };
 

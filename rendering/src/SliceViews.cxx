@@ -3,8 +3,9 @@
 #include "wvc/core/Error.h"
 
 #include <vtkImageData.h>
-#include <vtkImageMapToWindowLevelColors.h>
+#include <vtkImageMapToColors.h>
 #include <vtkImageReslice.h>
+#include <vtkLookupTable.h>
 
 #include <glm/geometric.hpp>
 
@@ -52,7 +53,8 @@ SliceViews::SliceViews(const Study& study)
     : study_(study), axes_(PatientAxes::fromStudy(study.info)),
       windowLevel_(windowLevelOf(WindowLevelPreset::Colon)),
       reslice_(vtkSmartPointer<vtkImageReslice>::New()),
-      colors_(vtkSmartPointer<vtkImageMapToWindowLevelColors>::New()) {
+      greys_(vtkSmartPointer<vtkLookupTable>::New()),
+      colors_(vtkSmartPointer<vtkImageMapToColors>::New()) {
     if (!study.ct || study.ct->GetNumberOfPoints() == 0)
         throw InputError("slice views: the study has no CT volume");
     double b[6];
@@ -64,6 +66,12 @@ SliceViews::SliceViews(const Study& study)
     reslice_->SetBackgroundLevel(kBackgroundHu);
     reslice_->SetOutputDimensionality(2);
     reslice_->AutoCropOutputOff();
+    greys_->SetNumberOfTableValues(256);
+    greys_->SetHueRange(0.0, 0.0);
+    greys_->SetSaturationRange(0.0, 0.0);
+    greys_->SetValueRange(0.0, 1.0);
+    greys_->SetRampToLinear();
+    colors_->SetLookupTable(greys_);
     colors_->SetInputConnection(reslice_->GetOutputPort());
     colors_->SetOutputFormatToRGB();
     setWindowLevel(windowLevel_);
@@ -77,8 +85,9 @@ void SliceViews::setPreset(WindowLevelPreset preset) {
 
 void SliceViews::setWindowLevel(const WindowLevel& wl) {
     windowLevel_ = wl;
-    colors_->SetWindow(std::max(1.0, wl.window));
-    colors_->SetLevel(wl.level);
+    const double half = 0.5 * std::max(1.0, wl.window);
+    greys_->SetTableRange(wl.level - half, wl.level + half); // clamps outside: black, white
+    greys_->ForceBuild();
 }
 
 void SliceViews::setCrossFieldOfViewMm(double mm) {

@@ -45,8 +45,12 @@ void paste(RgbImage& frame, const RgbImage& tileImage, const OverlayClip& rect) 
                     rowBytes);
 }
 
-float lineWidthFor(int side) { return std::max(1.5f, side / 160.0f); }
-float markerSizeFor(int side) { return std::max(3.0f, side / 24.0f); }
+float lineWidthFor(int side) {
+    return std::max(1.5f, side / 160.0f);
+}
+float markerSizeFor(int side) {
+    return std::max(3.0f, side / 24.0f);
+}
 } // namespace
 
 StudyFrameSource::StudyFrameSource(const Study& study, MapperKind mapper)
@@ -61,11 +65,17 @@ StudyFrameSource::StudyFrameSource(const Study& study, MapperKind mapper)
 
 StudyFrameSource::~StudyFrameSource() = default;
 
-int StudyFrameSource::cameraCount() const { return static_cast<int>(study_.path.size()); }
+int StudyFrameSource::cameraCount() const {
+    return static_cast<int>(study_.path.size());
+}
 
-void StudyFrameSource::setSkipping(bool on) { endoscopic_->setSkipping(on); }
+void StudyFrameSource::setSkipping(bool on) {
+    endoscopic_->setSkipping(on);
+}
 
-void StudyFrameSource::setSlicePreset(WindowLevelPreset preset) { slices_.setPreset(preset); }
+void StudyFrameSource::setSlicePreset(WindowLevelPreset preset) {
+    slices_.setPreset(preset);
+}
 
 ComposedFrame StudyFrameSource::render(const NavigationState& state, FrameSize size,
                                        ViewType mainView) {
@@ -76,8 +86,8 @@ ComposedFrame StudyFrameSource::render(const NavigationState& state, FrameSize s
     return renderTiles(state, layout.width(), layout.height(), tiles);
 }
 
-ComposedFrame StudyFrameSource::renderView(const NavigationState& state, ViewType view,
-                                           int width, int height) {
+ComposedFrame StudyFrameSource::renderView(const NavigationState& state, ViewType view, int width,
+                                           int height) {
     if (width <= 0 || height <= 0 || width > 4096 || height > 4096)
         throw InputError("view size must be between 1x1 and 4096x4096");
     return renderTiles(state, width, height, {{view, {0, 0, width, height}}});
@@ -171,15 +181,20 @@ void StudyFrameSource::renderSceneTiles(const NavigationState& state,
 }
 
 void StudyFrameSource::addEndoscopicCenterline(const Tile& tile, ComposedFrame& frame) {
-    const std::vector<float> depths = canvas_->readDepths(tile.rect);
     std::vector<glm::dvec3> points;
     points.reserve(study_.path.size());
     for (int i = 0; i < cameraCount(); ++i)
         points.push_back(pathPoint(study_, i));
     vtkCamera* cam = endoscopic_->renderer()->GetActiveCamera();
-    const auto runs = CenterlineVisibility::visibleRuns(points, cam, tile.rect.width,
-                                                        tile.rect.height, depths,
-                                                        kDepthToleranceMm);
+    // The wvc mapper writes the depth of the first opaque hit; VTK's stock mapper writes none,
+    // so for it the wall's depth comes from the lumen mask instead.
+    const std::vector<float> depths =
+        endoscopic_->mapperKind() == MapperKind::Wvc
+            ? canvas_->readDepths(tile.rect)
+            : CenterlineVisibility::lumenDepths(points, cam, tile.rect.width, tile.rect.height,
+                                                study_.lumen);
+    const auto runs = CenterlineVisibility::visibleRuns(
+        points, cam, tile.rect.width, tile.rect.height, depths, kDepthToleranceMm);
     for (const auto& run : runs) {
         OverlayPolyline line;
         line.color = kCenterlineColor;
@@ -198,8 +213,8 @@ void StudyFrameSource::addOverviewOverlays(const Tile& tile, ComposedFrame& fram
     line.width = std::max(1.0f, lineWidthFor(tile.rect.width) * 0.75f);
     line.clip = tile.rect;
     for (const glm::dvec2& p : overview_->projectCenterline(tile.rect.width, tile.rect.height))
-        line.points.push_back({static_cast<float>(p.x + tile.rect.x),
-                               static_cast<float>(p.y + tile.rect.y)});
+        line.points.push_back(
+            {static_cast<float>(p.x + tile.rect.x), static_cast<float>(p.y + tile.rect.y)});
     frame.overlays.polylines.push_back(std::move(line));
     const glm::dvec2 c =
         overview_->project(overview_->cameraPositionMm(), tile.rect.width, tile.rect.height);
@@ -209,7 +224,7 @@ void StudyFrameSource::addOverviewOverlays(const Tile& tile, ComposedFrame& fram
     marker.clip = tile.rect;
     marker.x = static_cast<float>(c.x + tile.rect.x);
     marker.y = static_cast<float>(c.y + tile.rect.y);
-    marker.size = std::max(2.0f, markerSizeFor(tile.rect.width) * 0.6f);
+    marker.size = std::max(2.0f, tile.rect.width / 80.0f);
     frame.overlays.markers.push_back(marker);
 }
 

@@ -9,6 +9,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 
 namespace wvc {
@@ -23,6 +24,10 @@ ViewCanvas::~ViewCanvas() {
     for (vtkRenderer* r : renderers_)
         window_->RemoveRenderer(r);
     window_->Finalize();
+}
+
+vtkRenderWindow* ViewCanvas::window() const {
+    return window_;
 }
 
 void ViewCanvas::reserve(int width, int height) {
@@ -53,6 +58,10 @@ void ViewCanvas::hide(vtkRenderer* renderer) {
 void ViewCanvas::render() {
     if (width_ <= 0 || height_ <= 0)
         throw RenderingError("view canvas: nothing to render");
+    const char* display = std::getenv("DISPLAY");
+    if (window_->IsA("vtkXOpenGLRenderWindow") && (!display || !*display))
+        throw RenderingError("no X display for OpenGL rendering (set DISPLAY or run under "
+                             "xvfb-run)");
     window_->Render();
 }
 

@@ -42,7 +42,7 @@ public:
     /// Window depths (0 near .. 1 far) of `tile` after render(), rows top to bottom.
     std::vector<float> readDepths(const OverlayClip& tile);
 
-    vtkRenderWindow* window() const { return window_; }
+    vtkRenderWindow* window() const;
 
 private:
     vtkSmartPointer<vtkRenderWindow> window_;

@@ -20,10 +20,11 @@
 namespace wvc {
 namespace {
 
-constexpr long long kMinLumenVoxels = 100;        ///< fewer: "too small"
-constexpr long long kFineSearchLimit = 2'500'000; ///< more lumen voxels: search at factor 2
-constexpr double kMinPieceFraction = 0.002;       ///< of the largest piece, else ignored
+constexpr long long kMinLumenVoxels = 100;      ///< fewer: "too small"
+constexpr long long kFineSearchLimit = 750'000; ///< more lumen voxels: search at factor 2
+constexpr double kMinPieceFraction = 0.002;     ///< of the largest piece, else ignored
 constexpr int kMinPieceNodes = 8;
+constexpr size_t kMaxPieces = 32;     ///< a colon is never in more pieces; the rest is noise
 constexpr double kRectumTieMm = 15.0; ///< ends this close in height are a tie
 
 using Line = std::vector<CenterlineVec>;
@@ -130,6 +131,32 @@ Line piecePath(const CenterlineGraph& graph, const CenterlineGeometry& geometry,
     return line;
 }
 
+/// The centred path of every piece large enough to matter; notes the ignored ones.
+std::vector<Line> piecePaths(const CenterlineGraph& graph, const CenterlineGeometry& geometry,
+                             int factor, const Progress& progress,
+                             std::vector<std::string>& notes) {
+    const std::vector<std::vector<int>> components = graph.components(progress);
+    progress("centerline", 0.2);
+    std::vector<Line> pieces;
+    size_t ignoredNodes = 0, ignoredPieces = 0;
+    const size_t minNodes =
+        std::max<size_t>(kMinPieceNodes, size_t(kMinPieceFraction * components.front().size()));
+    for (const auto& nodes : components) {
+        if (nodes.size() < minNodes || pieces.size() == kMaxPieces) {
+            ++ignoredPieces;
+            ignoredNodes += nodes.size();
+            continue;
+        }
+        pieces.push_back(piecePath(graph, geometry, nodes, progress));
+        progress("centerline", 0.2 + 0.6 * double(pieces.size()) / double(components.size()));
+    }
+    if (ignoredPieces)
+        notes.push_back("ignored " + std::to_string(ignoredPieces) + " small lumen pieces (" +
+                        std::to_string(ignoredNodes * size_t(factor * factor * factor)) +
+                        " voxels or fewer)");
+    return pieces;
+}
+
 std::string formatGaps(const std::vector<double>& gaps) {
     std::string text;
     for (size_t g = 0; g < gaps.size(); ++g) {
@@ -202,28 +229,11 @@ CenterlineResult CenterlineExtractor::extract(vtkImageData* lumen,
         graph = CenterlineGraph(mask, distanceMm.data(), dims, spacing, 1);
     }
     const CenterlineGeometry geometry(mask, distanceMm.data(), dims, spacing);
-    const std::vector<std::vector<int>> components = graph.components(progress);
-    progress("centerline", 0.2);
-
     CenterlineResult result;
-    std::vector<Line> pieces;
-    size_t ignoredNodes = 0, ignoredPieces = 0;
-    const size_t minNodes =
-        std::max<size_t>(kMinPieceNodes, size_t(kMinPieceFraction * components.front().size()));
-    for (const auto& nodes : components) {
-        if (nodes.size() < minNodes) {
-            ++ignoredPieces;
-            ignoredNodes += nodes.size();
-            continue;
-        }
-        pieces.push_back(piecePath(graph, geometry, nodes, progress));
-        progress("centerline", 0.2 + 0.6 * double(pieces.size()) / double(components.size()));
-    }
-    if (ignoredPieces)
-        result.notes.push_back("ignored " + std::to_string(ignoredPieces) +
-                               " small lumen pieces (" +
-                               std::to_string(ignoredNodes * size_t(factor * factor * factor)) +
-                               " voxels or fewer)");
+    const std::vector<Line> pieces = piecePaths(graph, geometry, factor, progress, result.notes);
+    if (pieces.empty())
+        throw NoColonError("colon lumen too fragmented for a centerline: no piece has " +
+                           std::to_string(kMinPieceNodes * factor * factor * factor) + " voxels");
     const CenterlineVec centre =
         geometry.toMm({0.5 * (dims[0] - 1), 0.5 * (dims[1] - 1), 0.5 * (dims[2] - 1)});
     std::vector<double> gaps;
@@ -234,6 +244,8 @@ CenterlineResult CenterlineExtractor::extract(vtkImageData* lumen,
                                " segments across gaps of " + formatGaps(gaps));
     const double coarseMm = factor * std::min({spacing[0], spacing[1], spacing[2]});
     finishPath(chain, geometry, lumen, coarseMm, options.stepMm, result);
+    if (result.points.size() < 2)
+        throw NoColonError("colon lumen too small for a centerline (one inscribed ball)");
     progress.check();
     progress("centerline", 1.0);
     return result;

@@ -176,24 +176,26 @@ void CenterlineGeometry::recentre(std::vector<CenterlineVec>& line, double maxSh
 void CenterlineGeometry::trimStart(std::vector<CenterlineVec>& line) const {
     if (line.size() < 2)
         return;
-    // Distances run between voxel centres: the wall lies half a voxel before the nearest
-    // background centre, and the end's surface half a voxel beyond the end voxel.
-    const double margin = std::min({spacing_[0], spacing_[1], spacing_[2]});
+    // Candidates: the leading points whose inscribed ball reaches the path's first point
+    // (within a voxel: distances run between voxel centres). The new start is the first of
+    // them that is as central as the most central one, i.e. the centre of the end's ball.
+    const double voxel = std::min({spacing_[0], spacing_[1], spacing_[2]});
     const CenterlineVec end = line.front();
-    size_t firstOutside = line.size();
-    for (size_t i = 1; i < line.size(); ++i)
-        if (distance(line[i], end) >= distanceAt(line[i]) - margin) {
-            firstOutside = i;
+    size_t candidates = 1;
+    double deepest = distanceAt(end);
+    while (candidates < line.size()) {
+        const double d = distanceAt(line[candidates]);
+        if (distance(line[candidates], end) > d + voxel)
             break;
-        }
-    if (firstOutside == line.size()) { // one ball holds the whole piece: keep its centre
-        auto best = std::max_element(line.begin(), line.end(), [&](const auto& a, const auto& b) {
-            return distanceAt(a) < distanceAt(b);
-        });
-        line = {*best};
-        return;
+        deepest = std::max(deepest, d);
+        ++candidates;
     }
-    line.erase(line.begin(), line.begin() + long(firstOutside - 1));
+    size_t start = 0;
+    while (distanceAt(line[start]) < deepest - 0.5 * voxel)
+        ++start;
+    if (candidates == line.size() && start + 1 == line.size())
+        return; // the whole piece is one ball: keep it as it is
+    line.erase(line.begin(), line.begin() + long(start));
 }
 
 } // namespace wvc

@@ -15,8 +15,8 @@ using CenterlineVec = std::array<double, 3>; ///< mm from voxel (0,0,0) along th
 /// Positions are in mm relative to voxel (0, 0, 0) along the grid axes (index * spacing).
 class CenterlineGeometry {
 public:
-    CenterlineGeometry(const uint8_t* mask, const float* distanceMm,
-                       const std::array<int, 3>& dims, const std::array<double, 3>& spacing);
+    CenterlineGeometry(const uint8_t* mask, const float* distanceMm, const std::array<int, 3>& dims,
+                       const std::array<double, 3>& spacing);
 
     /// Trilinear distance to the wall (mm) at p; 0 outside the volume.
     double distanceAt(const CenterlineVec& p) const;
@@ -28,8 +28,7 @@ public:
 
     /// Points at equal arc-length steps from the first point; the last point is kept, so
     /// only the last step may be shorter.
-    static std::vector<CenterlineVec> resample(const std::vector<CenterlineVec>& line,
-                                               double step);
+    static std::vector<CenterlineVec> resample(const std::vector<CenterlineVec>& line, double step);
     /// Laplacian smoothing, ends fixed; a point inside the lumen never moves out of it.
     void smooth(std::vector<CenterlineVec>& line, int iterations) const;
     /// Moves each point inside the lumen, within its normal plane, up the distance field to

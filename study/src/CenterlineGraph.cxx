@@ -51,7 +51,8 @@ CenterlineGraph::CenterlineGraph(const uint8_t* mask, const float* distanceMm,
                 cellOfNode_.push_back(int32_t(cell));
                 const double d = std::max(sum / count, 1e-3);
                 wallDistance_.push_back(float(d));
-                cost_.push_back(float(1.0 / (d * d * d)));
+                reachWeight_.push_back(float(1.0 / d));
+                centreWeight_.push_back(float(1.0 / (d * d * d)));
             }
     int n = 0;
     for (int dz = -1; dz <= 1; ++dz)
@@ -120,33 +121,11 @@ std::vector<std::vector<int>> CenterlineGraph::components(const Progress& progre
     return pieces;
 }
 
-int CenterlineGraph::farthestEnd(int source, const Progress& progress) const {
-    std::vector<int> hops(cellOfNode_.size(), -1);
-    std::vector<int> order{source};
-    hops[size_t(source)] = 0;
-    for (size_t head = 0; head < order.size(); ++head) {
-        if (head % kPollEvery == 0)
-            progress.check();
-        const int node = order[head];
-        forNeighbours(node, [&](int other, double) {
-            if (hops[size_t(other)] < 0) {
-                hops[size_t(other)] = hops[size_t(node)] + 1;
-                order.push_back(other);
-            }
-        });
-    }
-    const int far = hops[size_t(order.back())];
-    int best = order.back();
-    for (auto it = order.rbegin(); it != order.rend() && hops[size_t(*it)] >= far - 2; ++it)
-        if (wallDistance_[size_t(*it)] > wallDistance_[size_t(best)])
-            best = *it;
-    return best;
-}
-
-std::vector<int> CenterlineGraph::minimalPath(int source, int target,
-                                              const Progress& progress) const {
-    std::vector<double> cost(cellOfNode_.size(), std::numeric_limits<double>::infinity());
-    std::vector<int32_t> previous(cellOfNode_.size(), -1);
+void CenterlineGraph::search(int source, int target, const std::vector<float>& weight,
+                             std::vector<double>& cost, std::vector<int32_t>& previous,
+                             const Progress& progress) const {
+    cost.assign(cellOfNode_.size(), std::numeric_limits<double>::infinity());
+    previous.assign(cellOfNode_.size(), -1);
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
     cost[size_t(source)] = 0;
@@ -161,9 +140,9 @@ std::vector<int> CenterlineGraph::minimalPath(int source, int target,
             break;
         if (++pops % kPollEvery == 0)
             progress.check();
-        const double here = cost_[size_t(node)];
+        const double here = weight[size_t(node)];
         forNeighbours(node, [&](int other, double length) {
-            const double next = c + length * 0.5 * (here + cost_[size_t(other)]);
+            const double next = c + length * 0.5 * (here + weight[size_t(other)]);
             if (next < cost[size_t(other)]) {
                 cost[size_t(other)] = next;
                 previous[size_t(other)] = node;
@@ -171,6 +150,31 @@ std::vector<int> CenterlineGraph::minimalPath(int source, int target,
             }
         });
     }
+}
+
+int CenterlineGraph::farthestEnd(int source, const Progress& progress) const {
+    std::vector<double> geodesic;
+    std::vector<int32_t> previous;
+    search(source, -1, reachWeight_, geodesic, previous, progress);
+    double far = 0;
+    for (double g : geodesic)
+        if (std::isfinite(g))
+            far = std::max(far, g);
+    // Among the nodes within a cell of the farthest, the most central one.
+    const double cell = 1.0; // one step at one step from the wall, in reach units
+    int best = source;
+    for (size_t n = 0; n < geodesic.size(); ++n)
+        if (std::isfinite(geodesic[n]) && geodesic[n] >= far - cell &&
+            (best == source || wallDistance_[n] > wallDistance_[size_t(best)]))
+            best = int(n);
+    return best;
+}
+
+std::vector<int> CenterlineGraph::minimalPath(int source, int target,
+                                              const Progress& progress) const {
+    std::vector<double> cost;
+    std::vector<int32_t> previous;
+    search(source, target, centreWeight_, cost, previous, progress);
     std::vector<int> path;
     for (int node = target; node >= 0; node = previous[size_t(node)]) {
         path.push_back(node);

@@ -13,6 +13,7 @@
 #include <vtkDICOMReader.h>
 #include <vtkDICOMTag.h>
 #include <vtkDICOMValue.h>
+#include <vtkDataObject.h>
 #include <vtkErrorCode.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
@@ -86,9 +87,12 @@ LoadedVolume DicomSeriesReader::read(const Progress& progress) {
     reader->SetMemoryRowOrderToFileNative();
     reader->AutoRescaleOff(); // each slice's own slope/intercept is applied below
     readHeader(reader);
-    readPixels(reader, progress);
-    SliceStack stack = buildSliceStack(reader);
+    SliceStack stack = describeSlices(reader);
     sortAlongNormal(stack);
+    if (stack.positions.size() >= size_t(kMinSlices))
+        SeriesGeometry early(stack); // refuses missing or duplicate slices before decoding
+    readPixels(reader, progress);
+    stack.hu = sortedHounsfieldSlices(reader->GetOutput());
     LoadedVolume volume = toRectilinearVolume(stack, progress);
     progress("load", 1.0);
     return volume;
@@ -109,18 +113,21 @@ vtkSmartPointer<vtkStringArray> DicomSeriesReader::chooseSeriesFiles() {
     directory->RequirePixelDataOn();
     directory->Update();
     messages_.clearErrors(); // unreadable files are skipped by the scan, not fatal
+    if (directory->GetNumberOfSeries() > 0)
+        return pickCtSeries(directory);
+    if (folder)
+        throw InputError("no DICOM image found in folder " + path_);
+    vtkNew<vtkDICOMReader> probe;
+    if (!probe->CanReadFile(path_.c_str()))
+        throw InputError(path_ + " is neither a readable DICOM image nor a volume file " +
+                         "of a supported type (.nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr, .vti)");
+    auto single = vtkSmartPointer<vtkStringArray>::New(); // let the reader judge it
+    single->InsertNextValue(path_);
+    return single;
+}
+
+vtkSmartPointer<vtkStringArray> DicomSeriesReader::pickCtSeries(vtkDICOMDirectory* directory) {
     const int seriesCount = directory->GetNumberOfSeries();
-    if (seriesCount == 0) {
-        if (folder)
-            throw InputError("no DICOM image found in folder " + path_);
-        vtkNew<vtkDICOMReader> probe;
-        if (!probe->CanReadFile(path_.c_str()))
-            throw InputError(path_ + " is neither a DICOM file nor a volume file of a " +
-                             "supported type (.nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr, .vti)");
-        auto single = vtkSmartPointer<vtkStringArray>::New(); // let the reader judge it
-        single->InsertNextValue(path_);
-        return single;
-    }
     int best = -1;
     vtkIdType bestCount = 0;
     int ctSeries = 0;
@@ -137,6 +144,8 @@ vtkSmartPointer<vtkStringArray> DicomSeriesReader::chooseSeriesFiles() {
             bestCount = count;
         }
     }
+    if (best < 0 && seriesCount == 1)
+        return directory->GetFileNamesForSeries(0); // readHeader() says precisely what it is
     if (best < 0) {
         std::string found;
         for (const auto& [modality, count] : modalities)
@@ -163,20 +172,23 @@ void DicomSeriesReader::readHeader(vtkDICOMReader* reader) {
     reader->UpdateInformation();
     failOnErrors(reader, "read");
     vtkDICOMMetaData* meta = reader->GetMetaData();
+    vtkInformation* info = reader->GetOutputInformation(0);
+    if (meta->Get(DC::SamplesPerPixel).AsInt() > 1)
+        checkSingleComponent(meta->Get(DC::SamplesPerPixel).AsInt(), name_); // colour
     const std::string modality = meta->Get(DC::Modality).AsString();
-    if (modality != "CT")
+    const std::string sopClass = meta->Get(DC::SOPClassUID).AsString();
+    const bool ctStorage = sopClass == "1.2.840.10008.5.1.4.1.1.2" || // CT Image Storage
+                           sopClass == "1.2.840.10008.5.1.4.1.1.2.1"; // Enhanced CT
+    if (modality != "CT" && !(modality.empty() && ctStorage))
         throw InputError(name_ + " is not a CT image (modality " +
                          (modality.empty() ? std::string("unknown") : modality) + ")");
+    checkSingleComponent(vtkImageData::GetNumberOfScalarComponents(info), name_);
     if (seriesUid_.empty())
         seriesUid_ = meta->Get(DC::SeriesInstanceUID).AsString();
-    vtkInformation* info = reader->GetOutputInformation(0);
-    int extent[6];
+    int extent[6] = {0, -1, 0, -1, 0, -1};
     info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
     const std::array<int, 3> dims{extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
                                   extent[5] - extent[4] + 1};
-    const int samples = meta->Get(DC::SamplesPerPixel).AsInt();
-    checkSingleComponent(std::max({samples, 1, vtkImageData::GetNumberOfScalarComponents(info)}),
-                         name_);
     if (reader->GetTimeDimension() > 1)
         throw InputError(name_ + " holds " + std::to_string(reader->GetTimeDimension()) +
                          " acquisitions of the same slices (a time series); give one volume");
@@ -189,10 +201,12 @@ void DicomSeriesReader::readPixels(vtkDICOMReader* reader, const Progress& progr
     observer->SetCallback(relayProgress);
     observer->SetClientData(&relay);
     const unsigned long tag = reader->AddObserver(vtkCommand::ProgressEvent, observer);
+    messages_.takeStderrText(); // forget what the header pass printed
     reader->Update();
     reader->RemoveObserver(tag);
     progress.check();
     failOnErrors(reader, "decode");
+    judgeDecoderOutput(messages_.takeStderrText());
     vtkImageData* image = reader->GetOutput();
     int dims[3];
     image->GetDimensions(dims);
@@ -202,19 +216,40 @@ void DicomSeriesReader::readPixels(vtkDICOMReader* reader, const Progress& progr
     checkEnoughSlices({dims[0], dims[1], dims[2]}, name_);
 }
 
-SliceStack DicomSeriesReader::buildSliceStack(vtkDICOMReader* reader) {
-    vtkImageData* image = reader->GetOutput();
+void DicomSeriesReader::judgeDecoderOutput(const std::string& printed) {
+    // GDCM prints "Error: In <file>, line N, function ...\n<what>" when a codec fails and
+    // vtk-dicom then keeps whatever the buffer holds; libjpeg warns "Corrupt JPEG data: ..."
+    // and goes on with the rest of the image.
+    if (printed.find("Error: In ") != std::string::npos) {
+        std::string what; // the first message line, e.g. libjpeg's, rather than GDCM's location
+        for (size_t at = 0; at < printed.size() && what.empty();) {
+            const size_t end = std::min(printed.find('\n', at), printed.size());
+            const std::string line = printed.substr(at, end - at);
+            if (line.find_first_not_of(" \t\r") != std::string::npos &&
+                line.rfind("Error: In ", 0) != 0 && line.rfind("Warning: In ", 0) != 0)
+                what = line;
+            at = end + 1;
+        }
+        throw InputError("cannot decode " + name_ + ": its compressed pixel data is corrupt" +
+                         (what.empty() ? std::string() : " (" + what + ")"));
+    }
+    const auto corrupt = printed.find("Corrupt JPEG data");
+    if (corrupt != std::string::npos)
+        notes_.push_back("the JPEG decoder reported: " +
+                         printed.substr(corrupt, printed.find('\n', corrupt) - corrupt));
+}
+
+SliceStack DicomSeriesReader::describeSlices(vtkDICOMReader* reader) {
     vtkDICOMMetaData* meta = reader->GetMetaData();
     vtkIntArray* fileIndex = reader->GetFileIndexArray();
     vtkIntArray* frameIndex = reader->GetFrameIndexArray();
-    int dims[3];
-    image->GetDimensions(dims);
-    if (!fileIndex || !frameIndex || fileIndex->GetNumberOfTuples() != dims[2])
+    const vtkIdType slices = fileIndex ? fileIndex->GetNumberOfTuples() : 0;
+    if (slices <= 0 || !frameIndex || frameIndex->GetNumberOfTuples() != slices)
         throw InputError(name_ + " has slices that cannot be matched to its files");
     SliceStack stack;
-    std::vector<HuRescale> rescale(dims[2]);
+    rescale_.assign(size_t(slices), HuRescale{});
     double firstOrientation[6] = {0, 0, 0, 0, 0, 0};
-    for (int k = 0; k < dims[2]; ++k) {
+    for (vtkIdType k = 0; k < slices; ++k) {
         const int file = int(fileIndex->GetComponent(k, 0));
         const int frame = int(frameIndex->GetComponent(k, 0));
         double position[3], orientation[6];
@@ -233,19 +268,20 @@ SliceStack DicomSeriesReader::buildSliceStack(vtkDICOMReader* reader) {
         if (readDoubles(meta, file, frame, DC::RescaleSlope, &slope, 1) && slope == 0.0)
             throw InputError(name_ + " has a rescale slope of zero");
         readDoubles(meta, file, frame, DC::RescaleIntercept, &intercept, 1);
-        rescale[k] = {slope, intercept};
+        rescale_[size_t(k)] = {slope, intercept};
     }
     stack.rowDirection = {firstOrientation[0], firstOrientation[1], firstOrientation[2]};
     stack.columnDirection = {firstOrientation[3], firstOrientation[4], firstOrientation[5]};
-    stack.pixelSpacingI = image->GetSpacing()[0];
-    stack.pixelSpacingJ = image->GetSpacing()[1];
-    if (!(stack.pixelSpacingI > 0.0) || !(stack.pixelSpacingJ > 0.0))
+    double spacing[3] = {0, 0, 0};
+    reader->GetOutputInformation(0)->Get(vtkDataObject::SPACING(), spacing);
+    stack.pixelSpacingI = spacing[0];
+    stack.pixelSpacingJ = spacing[1];
+    if (!(spacing[0] > 0.0) || !(spacing[1] > 0.0) || !std::isfinite(spacing[0] + spacing[1]))
         throw InputError(name_ + " has an invalid pixel spacing");
-    stack.hu = toHounsfieldInt16(image, rescale, nullptr);
     return stack;
 }
 
-void DicomSeriesReader::sortAlongNormal(SliceStack& stack) const {
+void DicomSeriesReader::sortAlongNormal(SliceStack& stack) {
     const Vec3& r = stack.rowDirection;
     const Vec3& c = stack.columnDirection;
     const Vec3 n{r[1] * c[2] - r[2] * c[1], r[2] * c[0] - r[0] * c[2], r[0] * c[1] - r[1] * c[0]};
@@ -254,27 +290,34 @@ void DicomSeriesReader::sortAlongNormal(SliceStack& stack) const {
     for (size_t k = 0; k < count; ++k)
         along[k] = n[0] * stack.positions[k][0] + n[1] * stack.positions[k][1] +
                    n[2] * stack.positions[k][2];
-    std::vector<size_t> order(count);
-    std::iota(order.begin(), order.end(), size_t(0));
-    std::stable_sort(order.begin(), order.end(),
+    order_.resize(count);
+    std::iota(order_.begin(), order_.end(), size_t(0));
+    std::stable_sort(order_.begin(), order_.end(),
                      [&](size_t a, size_t b) { return along[a] < along[b]; });
-    if (std::is_sorted(order.begin(), order.end()))
-        return;
-    auto sorted = vtkSmartPointer<vtkImageData>::New();
-    sorted->CopyStructure(stack.hu);
-    sorted->AllocateScalars(VTK_SHORT, 1);
-    int dims[3];
-    stack.hu->GetDimensions(dims);
-    const size_t slice = size_t(dims[0]) * dims[1];
-    const short* src = static_cast<const short*>(stack.hu->GetScalarPointer());
-    short* dst = static_cast<short*>(sorted->GetScalarPointer());
     std::vector<Vec3> positions(count);
-    for (size_t k = 0; k < count; ++k) {
-        std::memcpy(dst + k * slice, src + order[k] * slice, slice * sizeof(short));
-        positions[k] = stack.positions[order[k]];
-    }
-    stack.hu = sorted;
+    for (size_t k = 0; k < count; ++k)
+        positions[k] = stack.positions[order_[k]];
     stack.positions = positions;
+}
+
+vtkSmartPointer<vtkImageData> DicomSeriesReader::sortedHounsfieldSlices(vtkImageData* image) {
+    int dims[3];
+    image->GetDimensions(dims);
+    if (size_t(dims[2]) != order_.size())
+        throw InputError(name_ + " decoded to " + std::to_string(dims[2]) + " slices instead of " +
+                         std::to_string(order_.size()));
+    vtkSmartPointer<vtkImageData> hu = toHounsfieldInt16(image, rescale_, nullptr);
+    if (std::is_sorted(order_.begin(), order_.end()))
+        return hu;
+    auto sorted = vtkSmartPointer<vtkImageData>::New();
+    sorted->CopyStructure(hu);
+    sorted->AllocateScalars(VTK_SHORT, 1);
+    const size_t slice = size_t(dims[0]) * dims[1];
+    const short* src = static_cast<const short*>(hu->GetScalarPointer());
+    short* dst = static_cast<short*>(sorted->GetScalarPointer());
+    for (size_t k = 0; k < order_.size(); ++k)
+        std::memcpy(dst + k * slice, src + order_[k] * slice, slice * sizeof(short));
+    return sorted;
 }
 
 LoadedVolume DicomSeriesReader::toRectilinearVolume(SliceStack& stack, const Progress& progress) {
@@ -292,7 +335,7 @@ LoadedVolume DicomSeriesReader::toRectilinearVolume(SliceStack& stack, const Pro
                       n[2]};
     int dims[3];
     stack.hu->GetDimensions(dims);
-    volume.description = "DICOM series " + (seriesUid_.empty() ? std::string("?") : seriesUid_) +
+    volume.description = "DICOM series " + (seriesUid_.empty() ? "in " + path_ : seriesUid_) +
                          " (CT, " + std::to_string(dims[2]) + " slices)";
     volume.notes = notes_;
     if (geometry.evenlySpaced() && !geometry.tilted()) {

@@ -3,6 +3,7 @@
 /// @brief Reads the CT series of a DICOM folder (or one multi-frame DICOM file).
 
 #include "SeriesGeometry.h"
+#include "VolumeChecks.h"
 #include "VolumeReaderMessages.h"
 
 #include "wvc/core/Progress.h"
@@ -13,7 +14,9 @@
 #include <string>
 #include <vector>
 
+class vtkDICOMDirectory;
 class vtkDICOMReader;
+class vtkImageData;
 class vtkStringArray;
 
 namespace wvc {
@@ -30,10 +33,13 @@ public:
 
 private:
     vtkSmartPointer<vtkStringArray> chooseSeriesFiles();
+    vtkSmartPointer<vtkStringArray> pickCtSeries(vtkDICOMDirectory* directory);
     void readHeader(vtkDICOMReader* reader);
     void readPixels(vtkDICOMReader* reader, const Progress& progress);
-    SliceStack buildSliceStack(vtkDICOMReader* reader);
-    void sortAlongNormal(SliceStack& stack) const;
+    void judgeDecoderOutput(const std::string& printed);
+    SliceStack describeSlices(vtkDICOMReader* reader);
+    void sortAlongNormal(SliceStack& stack);
+    vtkSmartPointer<vtkImageData> sortedHounsfieldSlices(vtkImageData* image);
     LoadedVolume toRectilinearVolume(SliceStack& stack, const Progress& progress);
     void failOnErrors(vtkDICOMReader* reader, const std::string& doing);
 
@@ -42,6 +48,8 @@ private:
     VolumeReaderMessages& messages_;
     std::string seriesUid_;
     std::vector<std::string> notes_;
+    std::vector<HuRescale> rescale_; ///< per slice, in the reader's slice order
+    std::vector<size_t> order_;      ///< sorted slice k = reader slice order_[k]
 };
 
 } // namespace wvc

@@ -17,23 +17,60 @@
 #include <limits>
 #include <thread>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 namespace wvc {
 namespace {
 
-/// Grid facts of the mask and the squared-distance weight of each axis.
+/// Grid facts of the mask, the lumen's bounding box and the squared-distance weights.
+/// Outside the box every voxel is background, so the transform runs inside it only: the
+/// virtual background just outside each line of the box is real background (or outside).
 struct Grid {
     int nx = 0, ny = 0, nz = 0;
+    int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}; ///< lumen bounding box, hi exclusive
     double minSpacing = 1.0;
     float weight[3] = {1, 1, 1}; ///< (spacing / minSpacing)^2 per axis
     size_t count() const { return size_t(nx) * size_t(ny) * size_t(nz); }
+    size_t at(int i, int j, int k) const { return size_t(i) + size_t(nx) * (j + size_t(ny) * k); }
+    int size(int axis) const { return hi[axis] - lo[axis]; }
+    bool empty() const { return hi[0] <= lo[0]; }
 };
 
-/// Per-thread scratch for one line of the lower-envelope pass.
+/// Asks the kernel for huge pages over a large fresh buffer before it is first touched:
+/// first-touch page faults otherwise cost more than the transform itself.
+void adviseHugePages(void* data, size_t bytes) {
+#ifdef MADV_HUGEPAGE
+    constexpr uintptr_t kPage = 4096;
+    const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
+    const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kPage - 1);
+    if (end > begin + (1u << 21))
+        madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+    (void)data;
+    (void)bytes;
+#endif
+}
+
+/// n zeros, in huge pages where the system offers them.
+std::vector<float> zeros(size_t n) {
+    std::vector<float> v;
+    v.reserve(n);
+    adviseHugePages(v.data(), n * sizeof(float));
+    v.resize(n, 0.f);
+    return v;
+}
+
+constexpr int kBlock = 16; ///< columns gathered together in the z pass (one cache line)
+
+/// Per-thread scratch for the lines of the lower-envelope passes.
 struct LineScratch {
-    std::vector<float> in, out;
+    std::vector<float> in, out, block;
     std::vector<int> vertex;
     std::vector<double> boundary;
-    explicit LineScratch(int n) : in(n), out(n), vertex(n + 3), boundary(n + 4) {}
+    explicit LineScratch(int n)
+        : in(n), out(n), block(size_t(n) * kBlock), vertex(n + 3), boundary(n + 4) {}
 };
 
 /// 1D lower envelope: out[q] = min over p in [-1, n] of w (q-p)^2 + f(p), where f(-1) =
@@ -72,8 +109,7 @@ void lowerEnvelope(const float* f, int n, float w, float* out, int* v, double* z
 }
 
 /// Runs fn(item) for item in [0, count) on `threads` threads, polling cancellation.
-template <class Fn>
-void parallelFor(int count, int threads, const Progress& progress, Fn fn) {
+template <class Fn> void parallelFor(int count, int threads, const Progress& progress, Fn fn) {
     std::atomic<int> next{0};
     std::atomic<bool> stop{false};
     auto worker = [&](int thread) {
@@ -99,59 +135,96 @@ void parallelFor(int count, int threads, const Progress& progress, Fn fn) {
 
 /// Pass along x (1D distance to the nearest background voxel) then along y, one k plane.
 void transformPlane(const uint8_t* mask, float* sq, const Grid& g, int k, LineScratch& s) {
-    const size_t plane = size_t(g.nx) * g.ny * k;
-    for (int j = 0; j < g.ny; ++j) {
-        const uint8_t* m = mask + plane + size_t(j) * g.nx;
-        float* row = sq + plane + size_t(j) * g.nx;
-        int last = -1; // last background position (virtual at -1)
-        for (int i = 0; i < g.nx; ++i) {
+    const int n = g.size(0);
+    std::vector<char> columnUsed(size_t(n), 0);
+    for (int j = g.lo[1]; j < g.hi[1]; ++j) {
+        const uint8_t* m = mask + g.at(g.lo[0], j, k);
+        float* row = sq + g.at(g.lo[0], j, k);
+        int last = -1; // last background position (virtual just before the box)
+        for (int i = 0; i < n; ++i) {
             if (!m[i])
                 last = i;
             row[i] = float(i - last); // forward distance, corrected below
         }
-        last = g.nx;
-        for (int i = g.nx - 1; i >= 0; --i) {
+        last = n;
+        for (int i = n - 1; i >= 0; --i) {
             if (!m[i])
                 last = i;
             const int d = std::min(int(row[i]), last - i);
             row[i] = m[i] ? float(d * d) * g.weight[0] : 0.f;
+            columnUsed[size_t(i)] |= m[i] != 0;
         }
     }
-    for (int i = 0; i < g.nx; ++i) {
-        bool any = false;
-        for (int j = 0; j < g.ny; ++j) {
-            s.in[j] = sq[plane + size_t(j) * g.nx + i];
-            any = any || s.in[j] != 0.f;
-        }
-        if (!any)
+    const int rows = g.size(1);
+    for (int i = 0; i < n; ++i) {
+        if (!columnUsed[size_t(i)])
             continue;
-        lowerEnvelope(s.in.data(), g.ny, g.weight[1], s.out.data(), s.vertex.data(),
+        float* column = sq + g.at(g.lo[0] + i, g.lo[1], k);
+        for (int j = 0; j < rows; ++j)
+            s.in[size_t(j)] = column[size_t(j) * g.nx];
+        lowerEnvelope(s.in.data(), rows, g.weight[1], s.out.data(), s.vertex.data(),
                       s.boundary.data());
-        for (int j = 0; j < g.ny; ++j)
-            sq[plane + size_t(j) * g.nx + i] = s.out[j];
+        for (int j = 0; j < rows; ++j)
+            column[size_t(j) * g.nx] = s.out[size_t(j)];
     }
 }
 
-/// Pass along z for one j row: gathers the (i, k) slab, transforms each column, writes back.
-void transformRowZ(float* sq, const Grid& g, int j, std::vector<float>& slab, LineScratch& s) {
+/// Pass along z for one j row, kBlock neighbouring columns at a time (gathered per cache
+/// line, transformed column by column, written back only where a column holds lumen).
+void transformRowZ(float* sq, const Grid& g, int j, LineScratch& s) {
+    const int depth = g.size(2);
     const size_t nxny = size_t(g.nx) * g.ny;
-    for (int k = 0; k < g.nz; ++k) {
-        const float* row = sq + nxny * k + size_t(j) * g.nx;
-        for (int i = 0; i < g.nx; ++i)
-            slab[size_t(i) * g.nz + k] = row[i];
-    }
-    for (int i = 0; i < g.nx; ++i) {
-        float* column = slab.data() + size_t(i) * g.nz;
-        if (std::all_of(column, column + g.nz, [](float v) { return v == 0.f; }))
+    for (int i0 = g.lo[0]; i0 < g.hi[0]; i0 += kBlock) {
+        const int width = std::min(kBlock, g.hi[0] - i0);
+        float* base = sq + g.at(i0, j, g.lo[2]);
+        unsigned used = 0;
+        for (int k = 0; k < depth; ++k) {
+            const float* line = base + nxny * size_t(k);
+            for (int c = 0; c < width; ++c) {
+                s.block[size_t(k) * kBlock + c] = line[c];
+                used |= (line[c] != 0.f ? 1u : 0u) << c;
+            }
+        }
+        if (!used)
             continue;
-        lowerEnvelope(column, g.nz, g.weight[2], s.out.data(), s.vertex.data(),
-                      s.boundary.data());
-        std::copy(s.out.begin(), s.out.begin() + g.nz, column);
+        for (int c = 0; c < width; ++c) {
+            if (!(used >> c & 1u))
+                continue;
+            for (int k = 0; k < depth; ++k)
+                s.in[size_t(k)] = s.block[size_t(k) * kBlock + c];
+            lowerEnvelope(s.in.data(), depth, g.weight[2], s.out.data(), s.vertex.data(),
+                          s.boundary.data());
+            for (int k = 0; k < depth; ++k)
+                s.block[size_t(k) * kBlock + c] = s.out[size_t(k)];
+        }
+        for (int k = 0; k < depth; ++k)
+            std::copy_n(&s.block[size_t(k) * kBlock], width, base + nxny * size_t(k));
     }
-    for (int k = 0; k < g.nz; ++k) {
-        float* row = sq + nxny * k + size_t(j) * g.nx;
-        for (int i = 0; i < g.nx; ++i)
-            row[i] = slab[size_t(i) * g.nz + k];
+}
+
+/// The bounding box of the non-zero voxels (empty box when there are none).
+void boundLumen(const uint8_t* mask, Grid& g) {
+    int lo[3] = {g.nx, g.ny, g.nz}, hi[3] = {-1, -1, -1};
+    for (int k = 0; k < g.nz; ++k)
+        for (int j = 0; j < g.ny; ++j) {
+            const uint8_t* row = mask + g.at(0, j, k);
+            const uint8_t* first = std::find_if(row, row + g.nx, [](uint8_t v) { return v; });
+            if (first == row + g.nx)
+                continue;
+            const int i0 = int(first - row);
+            int i1 = g.nx - 1;
+            while (!row[i1])
+                --i1;
+            lo[0] = std::min(lo[0], i0);
+            hi[0] = std::max(hi[0], i1);
+            lo[1] = std::min(lo[1], j);
+            hi[1] = std::max(hi[1], j);
+            lo[2] = std::min(lo[2], k);
+            hi[2] = std::max(hi[2], k);
+        }
+    for (int a = 0; a < 3; ++a) {
+        g.lo[a] = hi[a] < 0 ? 0 : lo[a];
+        g.hi[a] = hi[a] < 0 ? 0 : hi[a] + 1;
     }
 }
 
@@ -189,28 +262,34 @@ const uint8_t* maskBytes(vtkImageData* mask, std::vector<uint8_t>& copy) {
 }
 
 /// Squared distances in units of the smallest spacing squared, 0 outside the lumen.
-std::vector<float> squaredDistances(vtkImageData* mask, const Grid& g, const Progress& progress,
+std::vector<float> squaredDistances(vtkImageData* mask, Grid& g, const Progress& progress,
                                     int threads) {
     std::vector<uint8_t> copy;
     const uint8_t* bytes = maskBytes(mask, copy);
     if (threads <= 0)
         threads = int(std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<float> sq(g.count());
     progress("distance", 0.0);
-    {
-        std::vector<LineScratch> scratch(threads, LineScratch(std::max(g.nx, g.ny)));
-        parallelFor(g.nz, threads, progress, [&](int k, int t) {
-            transformPlane(bytes, sq.data(), g, k, scratch[t]);
-        });
-    }
-    progress("distance", 0.5);
-    std::vector<LineScratch> scratch(threads, LineScratch(g.nz));
-    std::vector<std::vector<float>> slabs(threads, std::vector<float>(size_t(g.nx) * g.nz));
-    parallelFor(g.ny, threads, progress, [&](int j, int t) {
-        transformRowZ(sq.data(), g, j, slabs[t], scratch[t]);
+    boundLumen(bytes, g);
+    std::vector<float> sq = zeros(g.count());
+    if (g.empty())
+        return sq;
+    std::vector<LineScratch> scratch(threads, LineScratch(std::max({g.nx, g.ny, g.nz})));
+    parallelFor(g.size(2), threads, progress, [&](int k, int t) {
+        transformPlane(bytes, sq.data(), g, g.lo[2] + k, scratch[t]);
     });
+    progress("distance", 0.5);
+    parallelFor(g.size(1), threads, progress,
+                [&](int j, int t) { transformRowZ(sq.data(), g, g.lo[1] + j, scratch[t]); });
     progress("distance", 1.0);
     return sq;
+}
+
+/// Applies fn(voxel index) to every voxel of the lumen's bounding box.
+template <class Fn> void forBox(const Grid& g, Fn fn) {
+    for (int k = g.lo[2]; k < g.hi[2]; ++k)
+        for (int j = g.lo[1]; j < g.hi[1]; ++j)
+            for (size_t v = g.at(g.lo[0], j, k), end = g.at(g.hi[0], j, k); v < end; ++v)
+                fn(v);
 }
 
 vtkSmartPointer<vtkImageData> byteImageLike(vtkImageData* mask) {
@@ -221,6 +300,9 @@ vtkSmartPointer<vtkImageData> byteImageLike(vtkImageData* mask) {
     image->SetDirectionMatrix(mask->GetDirectionMatrix());
     image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
     image->GetPointData()->GetScalars()->SetName("distance");
+    auto* bytes = static_cast<unsigned char*>(image->GetScalarPointer());
+    adviseHugePages(bytes, size_t(image->GetNumberOfPoints()));
+    std::fill_n(bytes, size_t(image->GetNumberOfPoints()), 0);
     return image;
 }
 
@@ -233,38 +315,36 @@ unsigned char DistanceField::toByte(float squared) {
 
 DistanceField::Fields DistanceField::computeBoth(vtkImageData* lumenMask, const Progress& progress,
                                                  int threads) {
-    const Grid g = gridOf(lumenMask);
+    Grid g = gridOf(lumenMask);
     Fields fields;
     fields.mm = squaredDistances(lumenMask, g, progress, threads);
     fields.voxels = byteImageLike(lumenMask);
     auto* out = static_cast<unsigned char*>(fields.voxels->GetScalarPointer());
     const float unit = float(g.minSpacing);
-    for (size_t v = 0; v < fields.mm.size(); ++v) {
+    forBox(g, [&](size_t v) {
         const float squared = fields.mm[v];
         out[v] = toByte(squared);
         fields.mm[v] = std::sqrt(squared) * unit;
-    }
+    });
     return fields;
 }
 
 vtkSmartPointer<vtkImageData> DistanceField::compute(vtkImageData* lumenMask,
                                                      const Progress& progress, int threads) {
-    const Grid g = gridOf(lumenMask);
+    Grid g = gridOf(lumenMask);
     const std::vector<float> sq = squaredDistances(lumenMask, g, progress, threads);
     auto image = byteImageLike(lumenMask);
     auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
-    for (size_t v = 0; v < sq.size(); ++v)
-        out[v] = toByte(sq[v]);
+    forBox(g, [&](size_t v) { out[v] = toByte(sq[v]); });
     return image;
 }
 
 std::vector<float> DistanceField::computeMm(vtkImageData* lumenMask, const Progress& progress,
                                             int threads) {
-    const Grid g = gridOf(lumenMask);
+    Grid g = gridOf(lumenMask);
     std::vector<float> mm = squaredDistances(lumenMask, g, progress, threads);
     const float unit = float(g.minSpacing);
-    for (float& v : mm)
-        v = std::sqrt(v) * unit;
+    forBox(g, [&](size_t v) { mm[v] = std::sqrt(mm[v]) * unit; });
     return mm;
 }
 

@@ -43,7 +43,7 @@ private:
     void markOutside();
     void selectGas();
     std::vector<char> classifyGas(const LumenComponents& comps);
-    std::vector<int> darkestQuartile(const LumenComponents& comps, double minVoxels);
+    std::vector<int> darkestQuartile(const LumenComponents& comps, const std::vector<char>& want);
     void growBoundary();
     void cleanse();
     void fillHoles();
@@ -60,6 +60,7 @@ private:
     Progress progress_;
     int threads_;
     int siAxis_ = 2;
+    int superiorFace_ = 5; ///< face index (LumenComponents::Component::touches)
     double spacing_[3] = {1, 1, 1};
     double voxelMm3_ = 1.0;
     std::vector<std::int16_t> smooth_;
@@ -99,6 +100,7 @@ Segmentation::Segmentation(vtkImageData* ct, const std::array<double, 9>& axesLp
     for (int a = 0; a < 3; ++a)
         if (std::abs(axesLps[3 * a + 2]) > std::abs(axesLps[3 * siAxis_ + 2]))
             siAxis_ = a;
+    superiorFace_ = 2 * siAxis_ + (axesLps[3 * siAxis_ + 2] >= 0 ? 1 : 0);
 }
 
 LumenSegmentation Segmentation::run() {
@@ -151,15 +153,16 @@ void Segmentation::markOutside() {
     });
 }
 
-std::vector<int> Segmentation::darkestQuartile(const LumenComponents& comps, double minVoxels) {
-    // Histogram of smoothed HU in 5 HU bins from -1100 to the gas threshold, big regions only.
+std::vector<int> Segmentation::darkestQuartile(const LumenComponents& comps,
+                                               const std::vector<char>& want) {
+    // Histogram of smoothed HU in 5 HU bins from -1100 to the gas threshold, wanted regions only.
     constexpr int kLow = -1100, kBin = 5;
     const int bins = std::max(1, int(o_.gasHu - kLow) / kBin + 1);
     const auto& cs = comps.components();
     std::vector<int> slot(cs.size(), -1);
     int big = 0;
     for (std::size_t c = 0; c < cs.size(); ++c)
-        if (cs[c].voxels >= minVoxels)
+        if (want[c])
             slot[c] = big++;
     std::vector<long long> hist(std::size_t(big) * bins, 0);
     for (std::size_t r = 0; r < comps.runs().size(); ++r) {
@@ -186,11 +189,14 @@ std::vector<int> Segmentation::darkestQuartile(const LumenComponents& comps, dou
 
 std::vector<char> Segmentation::classifyGas(const LumenComponents& comps) {
     const auto& cs = comps.components();
-    const std::vector<int> p25 = darkestQuartile(comps, o_.lungMinMl * 1000.0 / voxelMm3_);
+    // Lung candidates: big regions, and any region at the superior end (lung bases in a crop).
     std::vector<char> lung(cs.size(), 0);
+    for (std::size_t c = 0; c < cs.size(); ++c)
+        lung[c] = voxelsToMl(cs[c].voxels) >= o_.lungMinMl || cs[c].touches[superiorFace_];
+    const std::vector<int> p25 = darkestQuartile(comps, lung);
     long long largest = 0;
     for (std::size_t c = 0; c < cs.size(); ++c) {
-        lung[c] = voxelsToMl(cs[c].voxels) >= o_.lungMinMl && p25[c] > o_.lungP25Hu;
+        lung[c] = lung[c] && p25[c] > o_.lungP25Hu;
         stats_.lungComponents += lung[c];
         if (!lung[c])
             largest = std::max(largest, cs[c].voxels);
@@ -283,7 +289,8 @@ void Segmentation::cleanse() {
     int joined = 0;
     for (std::size_t c = 0; c < join.size(); ++c) {
         const double voxels = double(pools.components()[c].voxels);
-        join[c] = contact[c] >= 4 && contact[c] >= o_.minFluidContact * voxels;
+        join[c] = voxelsToMl(voxels) >= o_.minFluidMl && contact[c] >= 4 &&
+                  contact[c] >= o_.minFluidContact * voxels;
         joined += join[c];
         stats_.fluidVoxelsCleansed += join[c] ? pools.components()[c].voxels : 0;
     }

@@ -1,6 +1,7 @@
 #include "VolumeFileReader.h"
 
 #include "VolumeChecks.h"
+#include "VolumeFileHeader.h"
 
 #include "wvc/core/Error.h"
 
@@ -25,6 +26,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <memory>
 
 namespace wvc {
 namespace {
@@ -138,7 +140,8 @@ void VolumeFileReader::failOnErrors(vtkAlgorithm* reader, const std::string& doi
     throw InputError("cannot " + doing + " " + name_ + ": " + why);
 }
 
-vtkImageData* VolumeFileReader::runReader(vtkAlgorithm* reader, const Progress& progress) {
+vtkImageData* VolumeFileReader::runReader(vtkAlgorithm* reader, const VolumeFileHeader* header,
+                                          const Progress& progress) {
     messages_.watch(reader);
     reader->UpdateInformation();
     failOnErrors(reader, "read");
@@ -151,6 +154,8 @@ vtkImageData* VolumeFileReader::runReader(vtkAlgorithm* reader, const Progress& 
     checkSingleComponent(vtkImageData::GetNumberOfScalarComponents(info), name_);
     const int typeSize = vtkDataArray::GetDataTypeSize(vtkImageData::GetScalarType(info));
     checkVolumeSize(dims, std::max(typeSize, 1) + 2, name_); // stored values + int16 copy
+    if (header)
+        header->checkDataComplete(dims, typeSize, name_);
     progress.check();
     vtkNew<vtkCallbackCommand> observer;
     observer->SetCallback(relayProgress);
@@ -174,7 +179,10 @@ vtkImageData* VolumeFileReader::runReader(vtkAlgorithm* reader, const Progress& 
 LoadedVolume VolumeFileReader::read(const Progress& progress) {
     progress("load", 0.0);
     vtkSmartPointer<vtkAlgorithm> reader = makeReader();
-    vtkImageData* image = runReader(reader, progress);
+    std::unique_ptr<VolumeFileHeader> header;
+    if (format_ == Format::MetaImage || format_ == Format::Nrrd)
+        header = std::make_unique<VolumeFileHeader>(path_, format_ == Format::MetaImage);
+    vtkImageData* image = runReader(reader, header.get(), progress);
     int dims[3];
     image->GetDimensions(dims);
     checkEnoughSlices({dims[0], dims[1], dims[2]}, name_);
@@ -190,9 +198,14 @@ LoadedVolume VolumeFileReader::read(const Progress& progress) {
     volume.description = name_.substr(0, name_.find(" file ")) + " file " + fileName(path_);
     if (stats.nonFiniteVoxels > 0)
         volume.notes.push_back(std::to_string(stats.nonFiniteVoxels) +
-                               " voxels without a finite value set to -1024 HU");
+                               " voxel(s) without a finite value set to -1024 HU");
     if (nifti) {
         applyNiftiGeometry(nifti, volume);
+    } else if (header) {
+        if (header->hasAxes())
+            volume.axesLps = header->axesLps();
+        if (header->hasOrigin())
+            volume.ct->SetOrigin(header->originLps().data());
     } else if (vtkMatrix3x3* direction = image->GetDirectionMatrix()) {
         for (int axis = 0; axis < 3; ++axis)
             for (int row = 0; row < 3; ++row)

@@ -2,13 +2,19 @@
 
 #include "VolumeReaderOutputWindow.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkErrorCode.h>
+#include <vtkExecutive.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
+#include <unistd.h>
 
 namespace wvc {
 namespace {
@@ -45,13 +51,30 @@ VolumeReaderMessages::VolumeReaderMessages() : lock_(scopeMutex()) {
     window->setCollector(this);
     collectingWindow_ = window;
     vtkOutputWindow::SetInstance(window);
-    previousCerr_ = std::cerr.rdbuf(swallowed_.rdbuf());
-    previousClog_ = std::clog.rdbuf(swallowed_.rdbuf());
+    // vtkErrorMacro logs through vtkLogger besides the output window; mute its stderr sink.
+    // (The cutoff equals the stderr verbosity unless a log file or callback was added.)
+    previousLoggerVerbosity_ = int(vtkLogger::GetCurrentVerbosityCutoff());
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    std::cerr.flush();
+    std::fflush(stderr);
+    captured_ = std::tmpfile();
+    if (captured_) {
+        savedStderr_ = ::dup(STDERR_FILENO);
+        if (savedStderr_ >= 0)
+            ::dup2(::fileno(captured_), STDERR_FILENO);
+    }
 }
 
 VolumeReaderMessages::~VolumeReaderMessages() {
-    std::cerr.rdbuf(previousCerr_);
-    std::clog.rdbuf(previousClog_);
+    if (savedStderr_ >= 0) {
+        std::cerr.flush();
+        std::fflush(stderr);
+        ::dup2(savedStderr_, STDERR_FILENO);
+        ::close(savedStderr_);
+    }
+    if (captured_)
+        std::fclose(captured_);
+    vtkLogger::SetStderrVerbosity(vtkLogger::Verbosity(previousLoggerVerbosity_));
     vtkOutputWindow::SetInstance(previousWindow_);
     previousWindow_->UnRegister(nullptr);
     static_cast<VolumeReaderOutputWindow*>(collectingWindow_)->setCollector(nullptr);
@@ -66,6 +89,11 @@ void VolumeReaderMessages::watch(vtkObject* object) {
     command->SetClientData(this);
     object->AddObserver(vtkCommand::ErrorEvent, command);
     object->AddObserver(vtkCommand::WarningEvent, command);
+    // The executive reports "Algorithm ... returned failure" through its own error event.
+    if (auto* algorithm = vtkAlgorithm::SafeDownCast(object)) {
+        algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, command);
+        algorithm->GetExecutive()->AddObserver(vtkCommand::WarningEvent, command);
+    }
 }
 
 void VolumeReaderMessages::addError(const std::string& text) {
@@ -78,6 +106,23 @@ void VolumeReaderMessages::addWarning(const std::string& text) {
 
 std::string VolumeReaderMessages::firstError() const {
     return errors_.empty() ? std::string() : concise(errors_.front());
+}
+
+std::string VolumeReaderMessages::takeStderrText() {
+    if (!captured_ || savedStderr_ < 0)
+        return {};
+    std::cerr.flush();
+    std::fflush(stderr);
+    const int fd = ::fileno(captured_);
+    const off_t end = ::lseek(fd, 0, SEEK_END);
+    std::string text;
+    if (end > capturedRead_) {
+        text.resize(size_t(std::min<long long>(end - capturedRead_, 65536)));
+        const ssize_t got = ::pread(fd, text.data(), text.size(), off_t(capturedRead_));
+        text.resize(got > 0 ? size_t(got) : 0);
+        capturedRead_ = end;
+    }
+    return text;
 }
 
 std::string VolumeReaderMessages::describeErrorCode(unsigned long code) {

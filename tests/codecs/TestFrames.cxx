@@ -37,10 +37,10 @@ const std::vector<NamedFrame>& codecTestFrames() {
     static const std::vector<NamedFrame> frames = [] {
         std::vector<NamedFrame> out;
         for (unsigned seed : {1u, 2u}) {
-            out.push_back({"synthetic-480x576-" + std::to_string(seed),
-                           makeSyntheticFrame(480, 576, seed)});
-            out.push_back({"synthetic-240x288-" + std::to_string(seed),
-                           makeSyntheticFrame(240, 288, seed)});
+            out.push_back(
+                {"synthetic-480x576-" + std::to_string(seed), makeSyntheticFrame(480, 576, seed)});
+            out.push_back(
+                {"synthetic-240x288-" + std::to_string(seed), makeSyntheticFrame(240, 288, seed)});
         }
         for (const auto& f : realRenderedFrames())
             out.push_back(f);
@@ -51,8 +51,8 @@ const std::vector<NamedFrame>& codecTestFrames() {
 
 std::string scratchFolder(const std::string& name) {
     const char* base = std::getenv("WVC_TEST_TMP");
-    const fs::path dir = fs::path(base ? base : "/tmp") /
-                         ("codecs-" + name + "-" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::path(base ? base : "/tmp") / ("codecs-" + name + "-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir.string();

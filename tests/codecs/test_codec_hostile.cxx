@@ -55,8 +55,8 @@ TEST_P(EveryCodec, TrailingBytesOrWrongSizeThrow) {
     auto payload = validPayload(id());
     EXPECT_THROW(codec->decode(payload, kW / 2, kH / 2), ProtocolError) << codecName(id());
     EXPECT_THROW(codec->decode(payload, kW + 1, kH), ProtocolError) << codecName(id());
-    if (id() != CodecId::Jpeg && id() != CodecId::Png && id() != CodecId::FsPng) {
-        // JPEG and PNG readers stop at their end marker; every other format is exact-length.
+    if (id() != CodecId::Jpeg) {
+        // The JPEG reader stops at its end marker; every other format is exact-length.
         payload.push_back(0);
         EXPECT_THROW(codec->decode(payload, kW, kH), ProtocolError) << codecName(id());
     }

@@ -2,17 +2,24 @@
 /// @brief Round trips of the eight codecs: lossless ones exact, lossy ones above a PSNR floor,
 /// payload sizes as the formats state, odd image sizes.
 ///
-/// PSNR floors (decoded image against the original, paper Eq. 4/5, before RGB565): chosen
-/// below what `wvc-bench codecs` measured on the synthetic frames (JPEG q85 4:2:0 40.2-42.0 dB,
-/// FS 42.5-43.4 dB, CCC palette 38.8-41.5 dB), with room for real renderings, which have more
-/// fine detail than the synthetic ones: a real frame that falls below them is a regression or
-/// a sign the floor was wrong, and should be looked at, not hidden.
+/// PSNR floors (decoded image against the original, paper Eq. 4/5, before RGB565), from
+/// `wvc-bench codecs` (worst frame of each set):
+///   codec, q85 4:2:0   synthetic 480x576/240x288   real server frames 480x576/240x288
+///   jpeg               42.0 / 40.2                 44.3 / 41.8
+///   fs                 41.9 / 43.0                 41.4 / 39.9
+///   ccc (palette)      41.4 / 38.7                 36.7 / 33.1
+/// (real: 9 frames of wvc-server on a small phantom study, endoscopic/overview/axial main
+/// views, no overlay burnt in; with the overlay burnt in, JPEG's worst frame drops to 34.5 /
+/// 32.6 dB, which is the paper's point in Table 1). The floors leave a few dB for other
+/// renderings; a frame of tests/data/frames/ below them is a regression or a wrong floor and
+/// should be looked at, not hidden.
 
 #include "TestFrames.h"
 
 #include "wvc/codecs/ImageCodec.h"
 #include "wvc/codecs/ImageQuality.h"
 #include "wvc/codecs/SyntheticFrame.h"
+#include "wvc/core/Error.h"
 
 #include <gtest/gtest.h>
 
@@ -34,7 +41,9 @@ RgbImage roundTrip(CodecId id, const RgbImage& image, const CodecParams& params 
     return makeCodec(id)->decode(payload, image.width, image.height);
 }
 
-size_t cccCells(int w, int h) { return size_t((w + 3) / 4) * size_t((h + 3) / 4); }
+size_t cccCells(int w, int h) {
+    return size_t((w + 3) / 4) * size_t((h + 3) / 4);
+}
 
 TEST(CodecNames, ParseAndPrintEveryCodec) {
     const char* names[] = {"raw", "zlib", "png", "jpeg", "fs", "fs-png", "ccc", "ccc-zlib"};
@@ -108,8 +117,7 @@ TEST(CodecRoundTrip, FsPayloadIsPaletteAndOneIndexPerPixel) {
         const size_t count = payload[0] | (payload[1] << 8);
         EXPECT_GE(count, 1u);
         EXPECT_LE(count, 256u);
-        EXPECT_EQ(payload.size(), 2 + 3 * count + size_t(f.image.width) * f.image.height)
-            << f.name;
+        EXPECT_EQ(payload.size(), 2 + 3 * count + size_t(f.image.width) * f.image.height) << f.name;
     }
 }
 
@@ -173,8 +181,9 @@ TEST(CodecRoundTrip, OddSizesWorkForEveryCodec) {
             ASSERT_EQ(back.width, s[0]) << codecName(id);
             ASSERT_EQ(back.height, s[1]) << codecName(id);
             ASSERT_EQ(back.pixels.size(), image.pixels.size());
-            if (isLossless(id))
+            if (isLossless(id)) {
                 EXPECT_TRUE(back == image) << codecName(id) << " " << s[0] << "x" << s[1];
+            }
         }
         EXPECT_EQ(roundTrip(CodecId::CccZlib, image, rgb565).width, s[0]);
     }
@@ -195,7 +204,8 @@ TEST(CodecRoundTrip, OneCodecObjectServesManyFrames) {
     for (int i = 0; i < kCodecCount; ++i) {
         const auto id = static_cast<CodecId>(i);
         auto codec = makeCodec(id);
-        const RgbImage big = makeSyntheticFrame(480, 576, 4), small = makeSyntheticFrame(240, 288, 5);
+        const RgbImage big = makeSyntheticFrame(480, 576, 4),
+                       small = makeSyntheticFrame(240, 288, 5);
         const auto first = codec->encode(small);
         codec->encode(big);
         EXPECT_EQ(codec->encode(small), first) << codecName(id);

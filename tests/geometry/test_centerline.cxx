@@ -10,8 +10,10 @@
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
+#include <random>
 
 namespace {
 
@@ -56,12 +58,12 @@ struct Phantom {
         for (double t = t0; t <= t1 + 1e-9; t += (t1 - t0) / 2000.0)
             ball(curve(t), radius);
     }
-    /// Clears the voxels whose z (mm) lies in [z0, z1].
-    void cutSlab(double z0, double z1) {
-        for (int k = 0; k < dims[2]; ++k)
-            if (k * spacing[2] >= z0 && k * spacing[2] <= z1)
-                std::fill_n(bytes() + size_t(dims[0]) * dims[1] * k, size_t(dims[0]) * dims[1],
-                            0);
+    /// A tube whose radius varies along the curve; balls under 0.5 mm add nothing.
+    void taperedTube(const Curve& curve, double t0, double t1,
+                     const std::function<double(double)>& radius) {
+        for (double t = t0; t <= t1 + 1e-9; t += (t1 - t0) / 2000.0)
+            if (radius(t) >= 0.5)
+                ball(curve(t), radius(t));
     }
     wvc::CenterlineResult extract(const std::array<double, 9>& axes = kIdentity,
                                   double step = 1.0) {
@@ -120,7 +122,9 @@ void expectXyzFromIjk(const Phantom& ph, const wvc::CenterlineResult& r) {
             EXPECT_NEAR(p.xyzMm[a], origin[a] + p.ijk[a] * ph.spacing[a], 1e-9);
 }
 
-Vec helix(double t) { return {25 + 15 * std::cos(t), 25 + 15 * std::sin(t), 8 + 10 * t}; }
+Vec helix(double t) {
+    return {25 + 15 * std::cos(t), 25 + 15 * std::sin(t), 8 + 10 * t};
+}
 constexpr double kHelixEnd = 4.5;
 
 TEST(Centerline, CurvedTubeFollowsTheAxisFromTheInferiorEnd) {
@@ -154,9 +158,7 @@ TEST(Centerline, RectumEndFollowsThePatientAxes) {
 
 TEST(Centerline, EqualHeightEndsGoToThePosteriorEnd) {
     // A U in the y-z plane: both ends at the bottom, one at low y (anterior), one at high y.
-    const Curve u = [](double t) {
-        return Vec{20, 25 + 15 * std::cos(t), 12 - 18 * std::sin(t)};
-    };
+    const Curve u = [](double t) { return Vec{20, 25 + 15 * std::cos(t), 12 - 18 * std::sin(t)}; };
     Phantom ph({40, 64, 50}, {1.0, 1.0, 1.0});
     ph.tube(u, M_PI, 2 * M_PI, 4.0);
     const auto r = ph.extract();
@@ -165,12 +167,15 @@ TEST(Centerline, EqualHeightEndsGoToThePosteriorEnd) {
     EXPECT_GT(ph.gridMm(r.points.front())[1], ph.gridMm(r.points.back())[1]);
 }
 
-Vec gentle(double t) { return {25 + 4 * std::sin(t / 12.0), 25, 5 + t}; }
+Vec gentle(double t) {
+    return {25 + 4 * std::sin(t / 12.0), 25, 5 + t};
+}
 
 TEST(Centerline, JoinsTwoPiecesAcrossAGap) {
+    // The colon collapses around t = 41: the lumen narrows to nothing over 5 mm each side.
     Phantom ph({50, 50, 90}, {1.0, 1.0, 1.0});
-    ph.tube(gentle, 0, 80, 5.0);
-    ph.cutSlab(40.0, 46.0);
+    ph.taperedTube(gentle, 0, 80,
+                   [](double t) { return std::clamp(std::abs(t - 41) - 3, 0.0, 5.0); });
     const auto r = ph.extract();
     EXPECT_EQ(r.segments, 2);
     ASSERT_FALSE(r.notes.empty());
@@ -186,7 +191,9 @@ TEST(Centerline, JoinsTwoPiecesAcrossAGap) {
     expectUniformStep(r, 1.0);
 }
 
-Vec straight(double t) { return {25, 25, 5 + t}; }
+Vec straight(double t) {
+    return {25, 25, 5 + t};
+}
 
 TEST(Centerline, IgnoresASidePocket) {
     Phantom ph({50, 50, 70}, {0.9, 0.9, 1.0});
@@ -209,6 +216,37 @@ TEST(Centerline, RefusesAnEmptyOrTinyLumen) {
     const std::vector<float> wrongSize(7, 1.f);
     EXPECT_THROW(wvc::CenterlineExtractor::extract(ph.mask, wrongSize, kIdentity, {}),
                  wvc::InputError);
+}
+
+TEST(Centerline, NoiseIsRefusedOrGivesAValidPathQuickly) {
+    Phantom ph({40, 40, 40}, {1.0, 1.0, 1.0});
+    std::mt19937 rng(5);
+    std::bernoulli_distribution lumen(0.08);
+    for (size_t v = 0; v < 40 * 40 * 40; ++v)
+        ph.bytes()[v] = lumen(rng) ? 1 : 0;
+    try {
+        const auto r = ph.extract();
+        ASSERT_GE(r.points.size(), 2u);
+        for (const auto& p : r.points)
+            for (int a = 0; a < 3; ++a) {
+                EXPECT_GE(p.ijk[a], -0.5);
+                EXPECT_LE(p.ijk[a], 39.5);
+            }
+        EXPECT_GE(r.segments, 1);
+    } catch (const wvc::NoColonError&) {
+        SUCCEED();
+    }
+}
+
+TEST(Centerline, HonoursCancel) {
+    Phantom ph({50, 50, 70}, {1.0, 1.0, 1.0});
+    ph.tube(straight, 0, 55, 5.0);
+    const std::vector<float> d = wvc::DistanceField::computeMm(ph.mask);
+    std::atomic<bool> cancel{true};
+    wvc::Progress progress;
+    progress.cancel = &cancel;
+    EXPECT_THROW(wvc::CenterlineExtractor::extract(ph.mask, d, kIdentity, {}, progress),
+                 wvc::CancelledError);
 }
 
 } // namespace

@@ -42,7 +42,9 @@ std::vector<float> bruteForceSquared(vtkImageData* mask) {
     for (int a = 0; a < 3; ++a)
         w[a] = float((s[a] / smin) * (s[a] / smin));
     const unsigned char* m = voxels(mask);
-    auto at = [&](int i, int j, int k) { return size_t(i) + size_t(d[0]) * (j + size_t(d[1]) * k); };
+    auto at = [&](int i, int j, int k) {
+        return size_t(i) + size_t(d[0]) * (j + size_t(d[1]) * k);
+    };
     auto sq = [&](int dx, int dy, int dz) {
         return (float(dx * dx) * w[0] + float(dy * dy) * w[1]) + float(dz * dz) * w[2];
     };
@@ -97,8 +99,7 @@ vtkSmartPointer<vtkImageData> randomMask(int nx, int ny, int nz, double sx, doub
 }
 
 /// A curved thick tube plus a ball: shapes with long distances and all directions.
-vtkSmartPointer<vtkImageData> shapedMask(int nx, int ny, int nz, double sx, double sy,
-                                         double sz) {
+vtkSmartPointer<vtkImageData> shapedMask(int nx, int ny, int nz, double sx, double sy, double sz) {
     auto mask = makeMask(nx, ny, nz, sx, sy, sz);
     unsigned char* m = voxels(mask);
     for (int k = 0; k < nz; ++k)
@@ -135,8 +136,8 @@ TEST(DistanceField, FullMaskCountsOutsideAsBackground) {
     std::fill_n(voxels(mask), 9 * 7 * 5, 1);
     auto bytes = wvc::DistanceField::compute(mask);
     const unsigned char* d = voxels(bytes);
-    EXPECT_EQ(d[0], 1);                              // corner: one step to the outside
-    EXPECT_EQ(d[4 + 9 * (3 + 7 * 2)], 3);            // centre (4,3,2): 3 steps to the z faces
+    EXPECT_EQ(d[0], 1);                   // corner: one step to the outside
+    EXPECT_EQ(d[4 + 9 * (3 + 7 * 2)], 3); // centre (4,3,2): 3 steps to the z faces
     expectEqualToReference(mask, 2);
 }
 
@@ -165,8 +166,8 @@ TEST(DistanceField, CapsAt255) {
     const std::vector<float> mm = wvc::DistanceField::computeMm(mask);
     const unsigned char* d = voxels(bytes);
     const size_t centre = 3 + 8 * (3 + 8 * 350);
-    EXPECT_NEAR(mm[centre], 30.0f, 1e-3f); // 3 voxels of 10 mm to the side walls
-    EXPECT_EQ(d[centre], 255);            // 300 small spacings, capped
+    EXPECT_NEAR(mm[centre], 30.0f, 1e-3f);       // 3 voxels of 10 mm to the side walls
+    EXPECT_EQ(d[centre], 255);                   // 300 small spacings, capped
     const size_t nearEnd = 3 + 8 * (3 + 8 * 25); // 0.6 mm from the z wall: 6 spacings
     EXPECT_EQ(d[nearEnd], 6);
     EXPECT_EQ(d[0], 0);

@@ -3,3 +3,23 @@ wvc_add_test(NAME test_protocol LABEL remote SOURCES test_protocol.cxx
   LIBS wvc_protocol GTest::gtest_main TIMEOUT 60)
 wvc_add_test(NAME test_drag_positions LABEL remote SOURCES test_drag_positions.cxx
   LIBS wvc_protocol GTest::gtest_main TIMEOUT 30)
+
+# Server library tests: the real StreamServer on 127.0.0.1, port 0, with a FrameSource
+# double (ServerTestSupport) and a raw protocol client.
+add_library(wvc_server_test_support STATIC ServerTestSupport.cxx server_test_main.cxx)
+target_link_libraries(wvc_server_test_support PUBLIC wvc_server wvc_codecs Qt5::Network
+  GTest::gtest)
+wvc_add_test(NAME test_server_session LABEL remote SOURCES test_server_session.cxx
+  LIBS wvc_server_test_support TIMEOUT 120)
+wvc_add_test(NAME test_server_hostile LABEL remote SOURCES test_server_hostile.cxx
+  LIBS wvc_server_test_support TIMEOUT 120)
+
+# End to end: the real wvc-server (real rendering) on the small phantom study prepared by
+# the render tests' fixture small_study.
+if(TARGET wvc-server)
+  wvc_add_test(NAME test_server_e2e LABEL remote
+    SOURCES test_server_e2e.cxx ServerProcess.cxx
+    LIBS wvc_server_test_support TIMEOUT 240)
+  set_tests_properties(test_server_e2e PROPERTIES FIXTURES_REQUIRED small_study)
+  add_dependencies(test_server_e2e wvc-server)
+endif()

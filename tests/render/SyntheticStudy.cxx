@@ -58,7 +58,8 @@ double lumenRadius(double s) {
 
 vtkSmartPointer<vtkImageData> makeVolume(int type) {
     auto img = vtkSmartPointer<vtkImageData>::New();
-    img->SetDimensions(SyntheticStudy::kDims[0], SyntheticStudy::kDims[1], SyntheticStudy::kDims[2]);
+    img->SetDimensions(SyntheticStudy::kDims[0], SyntheticStudy::kDims[1],
+                       SyntheticStudy::kDims[2]);
     img->SetSpacing(SyntheticStudy::kSpacingMm, SyntheticStudy::kSpacingMm,
                     SyntheticStudy::kSpacingMm);
     img->SetOrigin(kOrigin[0], kOrigin[1], kOrigin[2]);
@@ -78,8 +79,12 @@ short tissueHu(const glm::dvec3& p) {
 }
 } // namespace
 
-double SyntheticStudy::spineYmm() { return 26.0; }
-double SyntheticStudy::leftRodXmm() { return 38.0; }
+double SyntheticStudy::spineYmm() {
+    return 26.0;
+}
+double SyntheticStudy::leftRodXmm() {
+    return 38.0;
+}
 
 Study SyntheticStudy::make() {
     Study study;

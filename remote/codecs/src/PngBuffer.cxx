@@ -114,10 +114,14 @@ bool readPngSize(const std::uint8_t* data, std::size_t size, int& width, int& he
 }
 
 RgbImage decodePngRgb(const std::uint8_t* data, std::size_t size, int expectedWidth,
-                      int expectedHeight) {
+                      int expectedHeight, bool requireExactEnd) {
     int w = 0, h = 0;
     if (!readPngSize(data, size, w, h))
         throw ProtocolError("png: not a PNG payload");
+    // Empty IEND chunk: length 0, type, CRC.
+    static const std::uint8_t kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+    if (requireExactEnd && (size < 24 + 12 || std::memcmp(data + size - 12, kIend, 12) != 0))
+        throw ProtocolError("png: payload does not end with the IEND chunk (truncated?)");
     if (w != expectedWidth || h != expectedHeight)
         throw ProtocolError("png: payload is " + std::to_string(w) + "x" + std::to_string(h) +
                             ", expected " + std::to_string(expectedWidth) + "x" +

@@ -24,8 +24,9 @@ std::vector<std::uint8_t> encodePngPalette(const std::uint8_t* indices, int widt
 /// Reads the size of a PNG without decoding it. Returns false when the bytes are not a PNG.
 bool readPngSize(const std::uint8_t* data, std::size_t size, int& width, int& height);
 /// Decodes any PNG into RGB8 after checking that its size is expectedWidth x expectedHeight.
-/// Throws ProtocolError on bad data or another size.
+/// With `requireExactEnd` the bytes must end with the IEND chunk (a payload is one whole PNG,
+/// nothing cut, nothing after). Throws ProtocolError on bad data or another size.
 RgbImage decodePngRgb(const std::uint8_t* data, std::size_t size, int expectedWidth,
-                      int expectedHeight);
+                      int expectedHeight, bool requireExactEnd = true);
 
 } // namespace wvc::codecs

@@ -40,7 +40,7 @@ RgbImage readPngFile(const std::string& path) {
         throw InputError(path + ": PNG of " + std::to_string(w) + "x" + std::to_string(h) +
                          " is too large");
     try {
-        return codecs::decodePngRgb(bytes.data(), bytes.size(), w, h);
+        return codecs::decodePngRgb(bytes.data(), bytes.size(), w, h, false);
     } catch (const ProtocolError& e) {
         throw InputError(path + ": " + e.what());
     }

@@ -29,9 +29,9 @@ struct SessionSettings {
 struct FrameJob {
     enum class Kind { Render, Done, Error };
     Kind kind = Kind::Render;
-    NavigationState state;    ///< Render: what to render
-    protocol::Frame meta;     ///< Render: every Frame field except index, size and payload
-    protocol::CommandDone done; ///< Done
+    NavigationState state;       ///< Render: what to render
+    protocol::Frame meta;        ///< Render: every Frame field except index, size and payload
+    protocol::CommandDone done;  ///< Done
     protocol::ErrorReport error; ///< Error
 };
 

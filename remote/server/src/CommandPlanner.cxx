@@ -27,15 +27,16 @@ FrameJob CommandPlanner::renderJob(const SessionState& s, const Command& c, bool
     m.commandSeq = c.seq;
     m.mainView = s.settings.mainView;
     const protocol::FrameSizeMode mode = s.settings.sizeMode;
-    const bool full = mode == protocol::FrameSizeMode::Full ||
-                      (mode == protocol::FrameSizeMode::Auto && still);
+    const bool full =
+        mode == protocol::FrameSizeMode::Full || (mode == protocol::FrameSizeMode::Auto && still);
     m.size = full ? FrameSize::Full : FrameSize::Half;
     m.codec = s.settings.codec;
     m.quality = s.settings.quality;
     m.cameraIndex = s.planned.cameraIndex;
     m.direction = s.planned.direction;
     m.flipped = s.planned.flipped;
-    m.flags = (still ? protocol::kFrameStill : 0) | (atEnd(s.planned) ? protocol::kFrameEndOfPath : 0);
+    m.flags =
+        (still ? protocol::kFrameStill : 0) | (atEnd(s.planned) ? protocol::kFrameEndOfPath : 0);
     return job;
 }
 

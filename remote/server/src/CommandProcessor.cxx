@@ -19,8 +19,7 @@ CommandProcessor::~CommandProcessor() {
     delete anchor_;
 }
 
-void CommandProcessor::submit(std::shared_ptr<ClientSession> session,
-                              protocol::Command command) {
+void CommandProcessor::submit(std::shared_ptr<ClientSession> session, protocol::Command command) {
     ++session->queuedCommands;
     QMetaObject::invokeMethod(
         anchor_,
@@ -28,8 +27,7 @@ void CommandProcessor::submit(std::shared_ptr<ClientSession> session,
             --session->queuedCommands;
             if (session->closed.load())
                 return;
-            session->withState(
-                [&](SessionState& state) { planner_.plan(state, command); });
+            session->withState([&](SessionState& state) { planner_.plan(state, command); });
             scheduler_->wake();
         },
         Qt::QueuedConnection);

@@ -17,8 +17,8 @@ Connection::Connection(QTcpSocket* socket, const ServerLimits& limits, Connectio
     : socket_(socket), limits_(limits), events_(events), log_(std::move(log)) {
     socket_->setParent(this);
     socket_->setReadBufferSize(1 << 20);
-    peer_ = socket_->peerAddress().toString().toStdString() + ":" +
-            std::to_string(socket_->peerPort());
+    peer_ =
+        socket_->peerAddress().toString().toStdString() + ":" + std::to_string(socket_->peerPort());
     handshakeTimer_.setSingleShot(true);
     idleTimer_.setSingleShot(true);
     connect(&handshakeTimer_, &QTimer::timeout, this, [this] {
@@ -26,7 +26,12 @@ Connection::Connection(QTcpSocket* socket, const ServerLimits& limits, Connectio
     });
     connect(&idleTimer_, &QTimer::timeout, this, [this] { close("idle timeout"); });
     connect(socket_, &QTcpSocket::readyRead, this, [this] { readAvailable(); });
-    connect(socket_, &QTcpSocket::bytesWritten, this, [this] { events_.onBytesWritten(*this); });
+    connect(socket_, &QTcpSocket::bytesWritten, this, [this] {
+        if (closed_)
+            return;
+        idleTimer_.start(limits_.idleTimeoutMs); // frames going out count as activity
+        events_.onBytesWritten(*this);
+    });
     connect(socket_, &QTcpSocket::disconnected, this, [this] {
         close("peer closed the connection");
         deleteLater();
@@ -55,8 +60,7 @@ void Connection::send(const protocol::Message& message) {
 void Connection::sendBytes(const std::vector<std::uint8_t>& bytes) {
     if (closed_)
         return;
-    socket_->write(reinterpret_cast<const char*>(bytes.data()),
-                   static_cast<qint64>(bytes.size()));
+    socket_->write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()));
 }
 
 void Connection::refuse(protocol::RefusalReason reason, const std::string& text) {
@@ -106,9 +110,9 @@ void Connection::readAvailable() {
             if (closed_)
                 return;
             if (!withinRate()) {
-                refuse(protocol::RefusalReason::Flood, "more than " +
-                                                           std::to_string(limits_.maxMessagesPerSecond) +
-                                                           " messages per second");
+                refuse(protocol::RefusalReason::Flood,
+                       "more than " + std::to_string(limits_.maxMessagesPerSecond) +
+                           " messages per second");
                 return;
             }
             events_.onMessage(*this, std::move(message));

@@ -75,8 +75,8 @@ void RenderScheduler::runOne(FrameSource& source) {
 }
 
 void RenderScheduler::deliverMessage(ClientSession& session, const protocol::Message& message) {
-    auto bytes = std::make_shared<std::vector<std::uint8_t>>(
-        protocol::MessageEncoder::encode(message));
+    auto bytes =
+        std::make_shared<std::vector<std::uint8_t>>(protocol::MessageEncoder::encode(message));
     session.inFlightBytes += static_cast<std::int64_t>(bytes->size());
     deliver_(session.id(), std::move(bytes));
 }

@@ -13,6 +13,7 @@ namespace wvc {
 FrameView::FrameView(QWidget* parent) : QWidget(parent) {
     setAttribute(Qt::WA_OpaquePaintEvent);
     setMouseTracking(false);
+    setContextMenuPolicy(Qt::PreventContextMenu); // right-drag zooms; the menu is elsewhere
     setMinimumSize(120, 144);
 }
 

@@ -30,7 +30,7 @@ class vtkPolyData;
 
 namespace wvc {
 
-/// Grid size of a synthetic phantom; all three cover the same field of view.
+/// @brief Grid size of a synthetic phantom; all three cover the same field of view.
 enum class PhantomSize {
     Full,   ///< 512x512x361 at (0.7, 0.7, 1.0) mm, the paper's scan
     Medium, ///< 256x256x180 at (1.4, 1.4, 2.0) mm
@@ -42,13 +42,13 @@ const char* phantomSizeName(PhantomSize size);
 /// Parses "full", "medium" or "small"; throws InputError otherwise.
 PhantomSize parsePhantomSize(const std::string& name);
 
-/// What to generate. The same options always give the same phantom (same CT bytes).
+/// @brief What to generate. The same options always give the same phantom (same CT bytes).
 struct PhantomOptions {
     PhantomSize size = PhantomSize::Medium;
     std::uint32_t seed = 1;
 };
 
-/// A polyp of known size: a soft-tissue sphere sitting on the colon wall.
+/// @brief A polyp of known size: a soft-tissue sphere sitting on the colon wall.
 struct PhantomPolyp {
     std::string segment;               ///< anatomical segment, e.g. "sigmoid"
     std::array<double, 3> centerMm{};  ///< sphere center (LPS mm)
@@ -56,20 +56,20 @@ struct PhantomPolyp {
     double diameterMm = 0;
 };
 
-/// An air-filled small-bowel pocket (a distractor, not part of the colon).
+/// @brief An air-filled small-bowel pocket (a distractor, not part of the colon).
 struct PhantomGasPocket {
     std::array<double, 3> centerMm{};
     double radiusMm = 0;
 };
 
-/// A run of the centerline that belongs to one anatomical segment.
+/// @brief A run of the centerline that belongs to one anatomical segment.
 struct PhantomSegment {
     std::string name;   ///< rectum, sigmoid, descending, splenic flexure, transverse, ...
     int firstIndex = 0; ///< first centerline sample of the run
     int lastIndex = 0;  ///< last centerline sample of the run (inclusive)
 };
 
-/// A pool of contrast-tagged fluid in the dependent part of the colon.
+/// @brief A pool of contrast-tagged fluid in the dependent part of the colon.
 struct PhantomFluidPool {
     std::string segment;
     int firstIndex = 0; ///< centerline samples the pool spans
@@ -77,7 +77,7 @@ struct PhantomFluidPool {
     double fillFraction = 0; ///< fraction of the cross-section filled at the pool's middle
 };
 
-/// Ground truth of a phantom.
+/// @brief Ground truth of a phantom.
 struct PhantomTruth {
     std::array<int, 3> dims{};
     std::array<double, 3> spacingMm{};
@@ -97,7 +97,7 @@ struct PhantomTruth {
     std::uint32_t seed = 0;
 };
 
-/// A phantom CT and its ground truth. `ct` is VTK_SHORT HU with origin and spacing set and
+/// @brief A phantom CT and its ground truth. `ct` is VTK_SHORT HU with origin and spacing set and
 /// identity LPS axes (see the file comment).
 struct Phantom {
     vtkSmartPointer<vtkImageData> ct;
@@ -110,7 +110,8 @@ void phantomGrid(PhantomSize size, std::array<int, 3>& dims, std::array<double, 
 
 /// Builds the synthetic abdominal CT colonography phantom for `options`: body with fat rim
 /// and soft tissue, spine, lung bases, small-bowel gas pockets, and a colon from rectum to
-/// cecum with haustral folds, polyps, tagged fluid pools, partial-volume blur and noise.
+/// cecum with haustral folds, polyps, tagged fluid pools, partial-volume blur (Gaussian,
+/// sigma 0.6 voxel of the grid) and noise (Gaussian, sigma 18 HU), clamped to [-1024, 3071].
 /// Deterministic for a seed. Reports progress, honours cancellation (CancelledError).
 Phantom generatePhantom(const PhantomOptions& options, const Progress& progress = {});
 
@@ -127,7 +128,8 @@ PhantomTruth readPhantomTruth(const std::string& truthJsonPath);
 std::string phantomTruthPath(const std::string& ctPath);
 
 /// CT phantom from a closed colon surface (mm): air inside the surface, soft tissue (40 HU)
-/// outside within a body box padded around it, air outside the body, light noise. Grid
+/// outside within a body box 20 mm larger than the surface's bounds, 10 mm of air beyond
+/// it, light blur (sigma 0.5 voxel) and noise (sigma 10 HU, fixed seed). Grid
 /// spacing `spacingMm` (isotropic), raised where needed so that no axis exceeds 256 voxels.
 /// Open surfaces get their holes filled first. Same Phantom struct; truth.centerline empty,
 /// truth.trueLumen = inside the surface. Throws InputError for an empty or unusable surface.

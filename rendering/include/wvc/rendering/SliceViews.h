@@ -15,7 +15,8 @@
 /// centred on the camera position with a fixed field of view.
 ///
 /// Slices are produced directly as images (vtkImageReslice, linear interpolation, then
-/// vtkImageMapToWindowLevelColors), without an OpenGL renderer: cheap and exact.
+/// a grey vtkLookupTable spanning the window through vtkImageMapToColors), without an OpenGL
+/// renderer: cheap and exact.
 
 #include <cstddef> // before RgbImage.h, which uses size_t without it
 
@@ -31,7 +32,8 @@
 #include <array>
 
 class vtkImageReslice;
-class vtkImageMapToWindowLevelColors;
+class vtkImageMapToColors;
+class vtkLookupTable;
 
 namespace wvc {
 
@@ -105,7 +107,8 @@ private:
     double crossFovMm_ = 100.0;
     glm::dvec3 boundsMin_{0.0}, boundsMax_{0.0};
     vtkSmartPointer<vtkImageReslice> reslice_;
-    vtkSmartPointer<vtkImageMapToWindowLevelColors> colors_;
+    vtkSmartPointer<vtkLookupTable> greys_;
+    vtkSmartPointer<vtkImageMapToColors> colors_;
 };
 
 /// Unit tangent of the centerline at camera `index`, pointing from the rectum towards the

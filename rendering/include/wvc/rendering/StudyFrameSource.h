@@ -51,8 +51,7 @@ public:
     void setSlicePreset(WindowLevelPreset preset);
 
     /// Sampling plane of a slice view for `state` at `width` x `height` (tests, workstation).
-    SlicePlane slicePlane(ViewType view, const NavigationState& state, int width,
-                          int height) const;
+    SlicePlane slicePlane(ViewType view, const NavigationState& state, int width, int height) const;
     EndoscopicScene& endoscopic() { return *endoscopic_; }
     OverviewScene& overview() { return *overview_; }
     SliceViews& slices() { return slices_; }

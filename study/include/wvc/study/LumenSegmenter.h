@@ -38,14 +38,15 @@ struct LumenSegmentation {
 /// low-density air connected to the in-plane border of each axial slice (so air outside the
 /// body drops out even where the colon reaches the first or last slice); gas regions inside the
 /// body are labelled (6-connected); lung regions (a lung-like darkest quartile, brighter than
-/// lungP25Hu) are dropped; the colon is the largest region plus every region of at least
-/// keepFraction of it, or of at least elongatedFraction of it when it is tube-like
-/// (bounding-box diagonal >= minElongation equivalent-sphere diameters); kept gas grows up to
-/// growVoxels into voxels below boundaryHu (the partial-volume half of the wall edge).
-/// Electronic cleansing: tagged-fluid regions (above fluidHu) whose contact band with the kept
-/// gas holds at least minFluidContact of their voxels join the lumen, and so does the
-/// partial-volume rim between gas and fluid (voxels within rimVoxels of both). Small enclosed
-/// holes (up to maxHoleMl) are filled; no morphological closing, so polyps keep their shape.
+/// lungP25Hu, in a region of at least lungMinMl or one touching the superior end) are dropped; the
+/// colon is the largest region plus every region of at least keepFraction of it, or of at least
+/// elongatedFraction of it when it is tube-like (bounding-box diagonal >= minElongation
+/// equivalent-sphere diameters); kept gas grows up to growVoxels into voxels below boundaryHu (the
+/// partial-volume half of the wall edge). Electronic cleansing: tagged-fluid regions (above
+/// fluidHu, >= minFluidMl) whose contact band with the kept gas holds at least minFluidContact of
+/// their voxels join the lumen, and so does the partial-volume rim between gas and fluid (voxels
+/// within rimVoxels of both). Small enclosed holes (up to maxHoleMl) are filled; no morphological
+/// closing, so polyps keep their shape.
 class LumenSegmenter {
 public:
     /// @brief Thresholds and rules; the defaults suit CT colonography at 0.5-2 mm voxels.
@@ -55,7 +56,7 @@ public:
         int growVoxels = 2;              ///< boundary growth depth from the gas core
         double outsideHu = -400.0;       ///< air outside the body
         double lungP25Hu = -955.0;       ///< regions whose darkest quartile is brighter: lung
-        double lungMinMl = 20.0;         ///< lung test applies to regions at least this big
+        double lungMinMl = 20.0;         ///< lung test: regions this big, or at the superior end
         double minComponentMl = 0.5;     ///< smaller gas regions are never colon
         double keepFraction = 0.25;      ///< of the largest region: kept whatever its shape
         double elongatedFraction = 0.01; ///< of the largest region: kept when tube-like
@@ -63,6 +64,7 @@ public:
         double minColonMl = 5.0;         ///< less kept gas than this: no colon
         double fluidHu = 200.0;          ///< tagged fluid threshold (smoothed HU)
         double minFluidContact = 0.01;   ///< fraction of a fluid region touching the gas band
+        double minFluidMl = 0.1;         ///< smaller bright specks (calcium, vessels) stay out
         int rimVoxels = 2;               ///< air-fluid rim thickness (voxels)
         double maxHoleMl = 1.0;          ///< enclosed holes up to this volume are filled
         int threads = 0;                 ///< 0 = all cores

@@ -12,8 +12,8 @@
 ///             palette indices (each < n). The palette is adaptive (median cut, see
 ///             MedianCutPalette) and is sent with every frame.
 /// - fs-png:   the same indices and palette as an 8-bit palette PNG.
-/// - ccc:      see CccCodec.h: u8 colour mode, then either a palette + 4 bytes per cell, or
-///             6 bytes per cell.
+/// - ccc:      u8 colour mode, then a palette + 4 bytes per 4x4 cell (2 bits per pixel) or
+///             6 bytes per cell (RGB565 colours); details in remote/codecs/src/CccCodec.h.
 /// - ccc-zlib: a zlib stream whose inflated content is exactly a ccc payload.
 ///
 /// Decoders are fed bytes from the network: they validate every length, count and size, never

@@ -20,14 +20,14 @@ struct StudySummary {
 
 /// @brief Hard limits per connection and per client (docs/PROTOCOL.md, "Limits").
 struct ServerLimits {
-    int handshakeTimeoutMs = 5000;   ///< hello, and the command channel after Welcome
-    int idleTimeoutMs = 120000;      ///< a connection silent this long is closed
-    int maxClients = 64;             ///< sessions at once
-    int maxQueuedCommands = 256;     ///< commands waiting for the command thread, per client
-    int maxMessagesPerSecond = 1000; ///< per connection
+    int handshakeTimeoutMs = 5000;         ///< hello, and the command channel after Welcome
+    int idleTimeoutMs = 120000;            ///< a connection silent this long is closed
+    int maxClients = 64;                   ///< sessions at once
+    int maxQueuedCommands = 256;           ///< commands waiting for the command thread, per client
+    int maxMessagesPerSecond = 1000;       ///< per connection
     std::int64_t sendQueueBytes = 8 << 20; ///< unsent bytes above which rendering pauses
-    int maxPendingFrames = 2048;     ///< planned, unrendered frames per client
-    int historyFrames = 4096;        ///< frame states remembered for Pause, per client
+    int maxPendingFrames = 2048;           ///< planned, unrendered frames per client
+    int historyFrames = 4096;              ///< frame states remembered for Pause, per client
 };
 
 /// @brief How to run a StreamServer.

@@ -1,0 +1,64 @@
+#include "ServerOptions.h"
+
+#include "wvc/core/Error.h"
+
+#include <cstdlib>
+
+namespace wvc {
+
+const char* ServerOptions::usage() {
+    return "usage: wvc-server STUDY_DIR [--listen ADDR] [--port P] [--token T]\n"
+           "                  [--tls-cert CERT.pem --tls-key KEY.pem]\n"
+           "Serves a prepared study to wvc clients. Listens on 127.0.0.1 unless --listen\n"
+           "names an address; --port 0 (default) picks a free port. Prints one line\n"
+           "'listening on ADDR:PORT token T' when ready; stops on SIGINT/SIGTERM.";
+}
+
+namespace {
+
+std::uint16_t parsePort(const std::string& text) {
+    char* end = nullptr;
+    const long value = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || value < 0 || value > 65535)
+        throw InputError("--port needs a number from 0 to 65535, not '" + text + "'");
+    return static_cast<std::uint16_t>(value);
+}
+
+} // namespace
+
+ServerOptions ServerOptions::parse(const std::vector<std::string>& args) {
+    ServerOptions o;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        const auto value = [&]() -> const std::string& {
+            if (i + 1 >= args.size())
+                throw InputError(a + " needs a value");
+            return args[++i];
+        };
+        if (a == "--listen")
+            o.listen = value();
+        else if (a == "--port")
+            o.port = parsePort(value());
+        else if (a == "--token")
+            o.token = value();
+        else if (a == "--tls-cert")
+            o.tlsCert = value();
+        else if (a == "--tls-key")
+            o.tlsKey = value();
+        else if (!a.empty() && a[0] == '-')
+            throw InputError("unknown option " + a + " (see --help)");
+        else if (o.studyDir.empty())
+            o.studyDir = a;
+        else
+            throw InputError("more than one study folder given: " + a);
+    }
+    if (o.studyDir.empty())
+        throw InputError("no study folder given (see --help)");
+    if (o.tlsCert.empty() != o.tlsKey.empty())
+        throw InputError("--tls-cert and --tls-key must be given together");
+    if (o.token.size() > 256)
+        throw InputError("--token is longer than 256 bytes");
+    return o;
+}
+
+} // namespace wvc

@@ -1,0 +1,24 @@
+#pragma once
+/// @file ServerOptions.h
+/// @brief The command line of wvc-server.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wvc {
+
+/// @brief Parsed `wvc-server` arguments; parse() throws InputError with one sentence.
+struct ServerOptions {
+    std::string studyDir;
+    std::string listen = "127.0.0.1";
+    std::uint16_t port = 0;
+    std::string token; ///< empty: random per start
+    std::string tlsCert;
+    std::string tlsKey;
+
+    static ServerOptions parse(const std::vector<std::string>& args);
+    static const char* usage();
+};
+
+} // namespace wvc

@@ -1,0 +1,99 @@
+// wvc-server: serves a prepared study to handheld/headless clients (docs/PROTOCOL.md).
+#include "ServerOptions.h"
+
+#include "wvc/core/Error.h"
+#include "wvc/rendering/StudyFrameSource.h"
+#include "wvc/server/RenderWorker.h"
+#include "wvc/server/StreamServer.h"
+#include "wvc/study/StudyFolder.h"
+
+#include <QCoreApplication>
+#include <QSocketNotifier>
+
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+namespace {
+
+int signalPipe[2] = {-1, -1};
+
+void onSignal(int) {
+    const char byte = 1;
+    [[maybe_unused]] const ssize_t n = ::write(signalPipe[1], &byte, 1);
+}
+
+/// SIGINT/SIGTERM end the event loop through a self-pipe (the handler does nothing else).
+void quitOnSignals(QCoreApplication& app) {
+    if (::pipe(signalPipe) != 0)
+        throw wvc::IoError("cannot create the signal pipe");
+    auto* notifier = new QSocketNotifier(signalPipe[0], QSocketNotifier::Read, &app);
+    QObject::connect(notifier, &QSocketNotifier::activated, &app, [&app] {
+        char byte = 0;
+        [[maybe_unused]] const ssize_t n = ::read(signalPipe[0], &byte, 1);
+        app.quit();
+    });
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    std::signal(SIGPIPE, SIG_IGN);
+}
+
+wvc::ServerConfig configFor(const wvc::ServerOptions& o, const wvc::Study& study) {
+    wvc::ServerConfig config;
+    config.listenAddress = o.listen;
+    config.port = o.port;
+    config.token = o.token;
+    config.tlsCertPath = o.tlsCert;
+    config.tlsKeyPath = o.tlsKey;
+    config.study.name = std::filesystem::path(o.studyDir).filename().string();
+    if (config.study.name.empty())
+        config.study.name = std::filesystem::path(o.studyDir).parent_path().filename().string();
+    for (int i = 0; i < 3; ++i) {
+        config.study.dims[i] = study.info.dims[i];
+        config.study.spacingMm[i] = static_cast<float>(study.info.spacingMm[i]);
+    }
+    config.study.centerlineLengthMm = static_cast<float>(study.info.centerlineLengthMm);
+    return config;
+}
+
+int run(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    const wvc::ServerOptions options =
+        wvc::ServerOptions::parse(std::vector<std::string>(argv + 1, argv + argc));
+    const wvc::Study study = wvc::StudyFolder::read(options.studyDir);
+    // The OpenGL context is created, used and destroyed on the render thread only.
+    wvc::RenderWorker worker([&study] { return std::make_unique<wvc::StudyFrameSource>(study); });
+    int code = 0;
+    {
+        wvc::StreamServer server(configFor(options, study), worker);
+        server.start();
+        quitOnSignals(app);
+        std::cout << server.readyLine() << std::endl;
+        code = app.exec();
+        server.stop();
+        std::cerr << "wvc-server: stopped" << std::endl;
+    }
+    return code;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "-h" || a == "--help") {
+            std::cout << wvc::ServerOptions::usage() << "\n";
+            return 0;
+        }
+    }
+    try {
+        return run(argc, argv);
+    } catch (const wvc::Error& e) {
+        std::cerr << "wvc-server: " << e.what() << "\n";
+        return e.exitCode();
+    } catch (const std::exception& e) {
+        std::cerr << "wvc-server: internal error: " << e.what() << "\n";
+        return 70;
+    }
+}

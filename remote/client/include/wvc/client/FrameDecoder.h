@@ -1,0 +1,40 @@
+#pragma once
+/// @file FrameDecoder.h
+/// @brief Decodes frames off the UI thread, in arrival order, and hands each result back on
+/// the thread of a receiver object.
+
+#include "wvc/client/DecodedFrame.h"
+
+#include <QObject>
+#include <QThread>
+
+#include <functional>
+#include <memory>
+
+namespace wvc {
+
+class FrameDecodeWorker;
+
+/// @brief Owns one decode thread with one codec object per codec id (TurboJPEG handles and
+/// buffers are reused). submit() never blocks; results come back in submission order.
+class FrameDecoder {
+public:
+    using Callback = std::function<void(DecodedFramePtr)>;
+    /// Results are delivered as queued calls on `receiver`'s thread; none after `receiver`
+    /// or this object is destroyed.
+    explicit FrameDecoder(QObject* receiver);
+    ~FrameDecoder();
+    FrameDecoder(const FrameDecoder&) = delete;
+    FrameDecoder& operator=(const FrameDecoder&) = delete;
+
+    void submit(std::shared_ptr<protocol::Frame> frame, Callback done);
+    /// Decodes on the calling thread (tests, tools).
+    static DecodedFrame decodeNow(const protocol::Frame& frame);
+
+private:
+    QObject* receiver_;
+    QThread thread_;
+    FrameDecodeWorker* worker_;
+};
+
+} // namespace wvc

@@ -1,0 +1,48 @@
+#pragma once
+/// @file ViewerSettings.h
+/// @brief How a handheld or headless viewer connects: server, token, what it asks for in its
+/// Hello, TLS, timeouts and display pacing.
+
+#include "wvc/codecs/CodecId.h"
+#include "wvc/core/FrameLayout.h"
+#include "wvc/protocol/Wire.h"
+
+#include <cstdint>
+#include <string>
+
+namespace wvc {
+
+/// @brief TLS on both channels. The server's certificate is verified against the system
+/// CAs plus `caFile`, or, when `pinnedSha256` is set, must have exactly that SHA-256
+/// fingerprint (hex, colons optional) instead.
+struct ViewerTlsSettings {
+    bool enabled = false;
+    std::string caFile;       ///< PEM with extra trusted CA certificates
+    std::string pinnedSha256; ///< fingerprint of the server certificate (DER), hex
+};
+
+/// @brief Everything a RemoteSession needs to connect and behave.
+struct ViewerSettings {
+    std::string host = "127.0.0.1";
+    std::uint16_t port = 0;
+    std::string token;
+    protocol::FrameSizeMode sizeMode = protocol::FrameSizeMode::Auto;
+    CodecId codec = CodecId::Jpeg;
+    int quality = 75; ///< 1..100 (jpeg)
+    ViewType mainView = ViewType::Endoscopic;
+    int seriesLength = protocol::kDefaultSeriesLength; ///< 1..kMaxSeriesLength
+    std::string clientName = "wvc-client";
+    ViewerTlsSettings tls;
+    int connectTimeoutMs = 10000; ///< TCP + TLS + handshake of both channels
+    /// Longest silence from the server while a command is outstanding (renders are slow
+    /// without a GPU, so this is generous).
+    int replyTimeoutMs = 120000;
+    int keepAliveMs = 15000;
+    /// Minimum time between two displayed frames (0: show each as soon as it is decoded).
+    int displayIntervalMs = 0;
+    /// Ask for the next series as soon as the current one has arrived (pipelined), instead of
+    /// after it has been shown (the paper's client).
+    bool pipelined = false;
+};
+
+} // namespace wvc

@@ -1,0 +1,68 @@
+#pragma once
+/// @file StreamServerCore.h
+/// @brief Private: the network-thread half of StreamServer: accepts connections, runs the
+/// two-channel handshake (token, client id + secret), routes commands to the command
+/// thread and frames from the render scheduler to the rendering channels.
+
+#include "ChannelListener.h"
+#include "ClientSession.h"
+#include "CommandProcessor.h"
+#include "Connection.h"
+#include "RenderScheduler.h"
+
+#include "wvc/server/RenderWorker.h"
+#include "wvc/server/ServerConfig.h"
+
+#include <map>
+#include <memory>
+#include <set>
+
+namespace wvc {
+
+/// @brief Sessions, handshakes and routing on the network thread.
+class StreamServerCore : public ConnectionEvents {
+public:
+    StreamServerCore(ServerConfig config, RenderWorker& worker, QObject* owner);
+    ~StreamServerCore() override;
+
+    void start();
+    void stop();
+    std::string address() const;
+    std::uint16_t port() const;
+    const std::string& token() const { return config_.token; }
+    bool tls() const { return listener_->tls(); }
+    int clientCount() const { return static_cast<int>(clients_.size()); }
+
+    void onMessage(Connection& connection, protocol::Message&& message) override;
+    void onClosed(Connection& connection) override;
+    void onBytesWritten(Connection& connection) override;
+
+private:
+    struct Client {
+        std::shared_ptr<ClientSession> session;
+        Connection* rendering = nullptr;
+        Connection* command = nullptr;
+    };
+    void acceptPending();
+    void handleHello(Connection& c, const protocol::Hello& hello);
+    void handleCommandHello(Connection& c, const protocol::CommandHello& hello);
+    void handleCommand(Connection& c, protocol::Command&& command);
+    void endClient(std::uint32_t id, const std::string& reason);
+    void deliver(std::uint32_t id, const std::vector<std::uint8_t>& bytes);
+    void expectCommandChannel(std::uint32_t id);
+    protocol::Welcome welcomeFor(const ClientSession& session) const;
+    void log(const std::string& line) const;
+
+    ServerConfig config_;
+    RenderWorker& worker_;
+    QObject* owner_;
+    std::unique_ptr<ChannelListener> listener_;
+    std::shared_ptr<RenderScheduler> scheduler_;
+    std::unique_ptr<CommandProcessor> commands_;
+    std::map<std::uint32_t, Client> clients_;
+    std::set<Connection*> connections_;
+    std::uint32_t nextClientId_ = 1;
+    bool stopping_ = false;
+};
+
+} // namespace wvc

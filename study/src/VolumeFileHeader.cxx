@@ -1,0 +1,150 @@
+#include "VolumeFileHeader.h"
+
+#include "wvc/core/Error.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace wvc {
+namespace {
+
+constexpr std::streamoff kMaxHeaderBytes = 65536;
+
+std::string lowerTrimmed(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(),
+                   [](unsigned char ch) { return char(std::tolower(ch)); });
+    const auto first = s.find_first_not_of(" \t\r");
+    const auto last = s.find_last_not_of(" \t\r");
+    return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
+}
+
+/// Splits "key = value" (MetaImage) or "key: value" (NRRD); false for other lines.
+bool splitField(const std::string& line, bool metaImage, std::string* key, std::string* value) {
+    const auto at = metaImage ? line.find('=') : line.find(": ");
+    if (at == std::string::npos)
+        return false;
+    *key = lowerTrimmed(line.substr(0, at));
+    *value = line.substr(at + (metaImage ? 1 : 2));
+    const auto first = value->find_first_not_of(" \t");
+    const auto last = value->find_last_not_of(" \t\r");
+    *value = first == std::string::npos ? std::string() : value->substr(first, last - first + 1);
+    return true;
+}
+
+/// The numbers in "(1,0,0) (0,1,0)" or "1 0 0 0 1 0"; empty when any token is not a number.
+std::vector<double> numbers(std::string text) {
+    std::replace_if(
+        text.begin(), text.end(), [](char ch) { return ch == '(' || ch == ')' || ch == ','; }, ' ');
+    std::istringstream in(text);
+    std::vector<double> values;
+    std::string token;
+    while (in >> token) {
+        char* end = nullptr;
+        const double v = std::strtod(token.c_str(), &end);
+        if (end == token.c_str() || *end != '\0' || !std::isfinite(v))
+            return {};
+        values.push_back(v);
+    }
+    return values;
+}
+
+} // namespace
+
+VolumeFileHeader::VolumeFileHeader(const std::string& path, bool metaImage)
+    : path_(path), metaImage_(metaImage) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line, key, value;
+    while (in.tellg() >= 0 && in.tellg() < kMaxHeaderBytes && std::getline(in, line)) {
+        if (!metaImage && lowerTrimmed(line).empty()) { // NRRD: a blank line ends the header
+            if (dataFile_.empty()) {
+                dataFile_ = path;
+                dataOffset_ = in.tellg();
+            }
+            break;
+        }
+        if (!splitField(line, metaImage, &key, &value))
+            continue;
+        parseField(key, value, in.tellg());
+        if (metaImage && key == "elementdatafile")
+            break; // the last field of a MetaImage header
+    }
+    finishGeometry();
+}
+
+void VolumeFileHeader::parseField(const std::string& key, const std::string& value,
+                                  std::streamoff next) {
+    const std::string lower = lowerTrimmed(value);
+    if ((key == "compresseddata" && lower == "true") || (key == "encoding" && lower != "raw") ||
+        key == "line skip" || key == "byte skip" || (key == "headersize" && lower != "0"))
+        checkable_ = false;
+    if (key == "elementdatafile" || key == "data file" || key == "datafile") {
+        if (lower == "local") {
+            dataFile_ = path_;
+            dataOffset_ = next;
+        } else if (lower.find("list") != std::string::npos || value.find('%') != value.npos) {
+            checkable_ = false;
+        } else {
+            dataFile_ = (std::filesystem::path(path_).parent_path() / value).string();
+            dataOffset_ = 0;
+        }
+    }
+    if (key == "space")
+        rasSpace_ = lower == "right-anterior-superior" || lower == "ras";
+    const bool axesKey =
+        metaImage_ ? (key == "transformmatrix" || key == "rotation" || key == "orientation")
+                   : key == "space directions";
+    const bool originKey = metaImage_ ? (key == "offset" || key == "position" || key == "origin")
+                                      : key == "space origin";
+    const std::vector<double> v = numbers(value);
+    if (axesKey && v.size() == 9) {
+        std::copy(v.begin(), v.end(), axesLps_.begin());
+        hasAxes_ = true;
+    }
+    if (originKey && v.size() == 3) {
+        std::copy(v.begin(), v.end(), originLps_.begin());
+        hasOrigin_ = true;
+    }
+}
+
+void VolumeFileHeader::finishGeometry() {
+    const double flip = rasSpace_ ? -1.0 : 1.0; // RAS to LPS negates x and y
+    for (int axis = 0; axis < 3 && hasAxes_; ++axis) {
+        double* u = &axesLps_[axis * 3];
+        const double length = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        if (!(length > 0.0)) {
+            hasAxes_ = false;
+            axesLps_ = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+            break;
+        }
+        u[0] *= flip / length;
+        u[1] *= flip / length;
+        u[2] /= length;
+    }
+    originLps_[0] *= flip;
+    originLps_[1] *= flip;
+}
+
+void VolumeFileHeader::checkDataComplete(const std::array<int, 3>& dims, int bytesPerVoxel,
+                                         const std::string& name) const {
+    if (!checkable_ || dataFile_.empty() || dataOffset_ < 0)
+        return;
+    std::error_code error;
+    const auto size = std::filesystem::file_size(dataFile_, error);
+    if (error)
+        throw InputError(name + " refers to a voxel data file that cannot be read (" + dataFile_ +
+                         ")");
+    const double needed = double(dims[0]) * dims[1] * dims[2] * bytesPerVoxel;
+    const double available = double(size) - double(dataOffset_);
+    if (available < needed)
+        throw InputError(name + " is truncated: it holds " +
+                         std::to_string((long long)std::max(available, 0.0)) + " of the " +
+                         std::to_string((long long)needed) +
+                         " bytes of voxel data its header announces");
+}
+
+} // namespace wvc

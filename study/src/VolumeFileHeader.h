@@ -1,0 +1,47 @@
+#pragma once
+/// @file VolumeFileHeader.h
+/// @brief What VTK's MetaImage and NRRD readers ignore in those text headers: whether the
+/// voxel data is complete, and the axis directions.
+
+#include <array>
+#include <string>
+
+namespace wvc {
+
+/// @brief Parses the text header of a MetaImage (.mha/.mhd) or NRRD (.nrrd/.nhdr) file (at
+/// most 64 KiB). Knows where uncompressed voxel data lies, so that truncated files can be
+/// refused (VTK's readers pad them silently), and the axis directions and origin in patient
+/// LPS: MetaImage TransformMatrix/Offset (LPS by convention), NRRD space directions/space
+/// origin in an LPS or RAS space.
+class VolumeFileHeader {
+public:
+    VolumeFileHeader(const std::string& path, bool metaImage);
+
+    /// Throws InputError when uncompressed voxel data holds fewer bytes than `dims` voxels of
+    /// `bytesPerVoxel` need. Compressed data, skipped headers and file lists are not checked.
+    void checkDataComplete(const std::array<int, 3>& dims, int bytesPerVoxel,
+                           const std::string& name) const;
+
+    bool hasAxes() const { return hasAxes_; }
+    /// Unit vectors of the i, j, k axes in LPS (valid when hasAxes()).
+    const std::array<double, 9>& axesLps() const { return axesLps_; }
+    bool hasOrigin() const { return hasOrigin_; }
+    const std::array<double, 3>& originLps() const { return originLps_; }
+
+private:
+    void parseField(const std::string& key, const std::string& value, std::streamoff next);
+    void finishGeometry();
+
+    std::string path_;
+    bool metaImage_;
+    bool checkable_ = true;
+    std::string dataFile_;
+    std::streamoff dataOffset_ = -1;
+    bool rasSpace_ = false;
+    bool hasAxes_ = false;
+    bool hasOrigin_ = false;
+    std::array<double, 9> axesLps_{1, 0, 0, 0, 1, 0, 0, 0, 1};
+    std::array<double, 3> originLps_{0, 0, 0};
+};
+
+} // namespace wvc

@@ -1,0 +1,84 @@
+#include "ServerProcess.h"
+
+#include <QCoreApplication>
+#include <QRegularExpression>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace wvc::test {
+
+namespace {
+std::string env(const char* name) {
+    const char* v = std::getenv(name);
+    return v ? v : "";
+}
+} // namespace
+
+std::string smallStudyDir() {
+    const std::filesystem::path bin = env("WVC_BIN_DIR");
+    const std::filesystem::path study = bin.parent_path() / "test-data" / "small-study";
+    return std::filesystem::exists(study / "study.json") ? study.string() : "";
+}
+
+std::string scratchDir(const std::string& name) {
+    std::filesystem::path root = env("WVC_TEST_TMP");
+    if (root.empty())
+        root = std::filesystem::temp_directory_path();
+    const std::filesystem::path dir =
+        root / ("remote-" + name + "-" + std::to_string(QCoreApplication::applicationPid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir.string();
+}
+
+ServerProcess::ServerProcess(const std::string& study, const std::vector<std::string>& args,
+                             const std::string& scratch) {
+    stderrPath_ = (std::filesystem::path(scratch) / "server-stderr.txt").string();
+    process_.setStandardErrorFile(QString::fromStdString(stderrPath_));
+    QStringList list{QString::fromStdString(study)};
+    for (const std::string& a : args)
+        list << QString::fromStdString(a);
+    const std::string program = (std::filesystem::path(env("WVC_BIN_DIR")) / "wvc-server").string();
+    process_.start(QString::fromStdString(program), list);
+    if (!process_.waitForStarted(10000))
+        return;
+    // The first stdout line, within 60 s (reading the study and creating the GL context).
+    while (!process_.canReadLine() && process_.state() == QProcess::Running)
+        process_.waitForReadyRead(60000);
+    readyLine_ = process_.readLine().trimmed().toStdString();
+    const QRegularExpression re("^listening on (\\S+):(\\d+) token (\\S+)$");
+    const QRegularExpressionMatch m = re.match(QString::fromStdString(readyLine_));
+    if (!m.hasMatch())
+        return;
+    address_ = m.captured(1).toStdString();
+    token_ = m.captured(3).toStdString();
+    port_ = static_cast<std::uint16_t>(m.captured(2).toUInt());
+}
+
+ServerProcess::~ServerProcess() {
+    if (process_.state() != QProcess::NotRunning) {
+        process_.kill();
+        process_.waitForFinished(5000);
+    }
+}
+
+std::string ServerProcess::log() const {
+    std::ifstream in(stderrPath_);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+int ServerProcess::terminate() {
+    if (process_.state() == QProcess::NotRunning)
+        return process_.exitStatus() == QProcess::NormalExit ? process_.exitCode() : -1;
+    process_.terminate(); // SIGTERM
+    if (!process_.waitForFinished(20000))
+        return -1;
+    return process_.exitStatus() == QProcess::NormalExit ? process_.exitCode() : -1;
+}
+
+} // namespace wvc::test

@@ -1,0 +1,47 @@
+#pragma once
+/// @file ServerProcess.h
+/// @brief Runs the real wvc-server as a process for end-to-end tests: parses its ready line,
+/// keeps its stderr in a file (so the pipe never fills), stops it with SIGTERM.
+
+#include <QProcess>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wvc::test {
+
+/// @brief One wvc-server process.
+class ServerProcess {
+public:
+    /// Starts `WVC_BIN_DIR/wvc-server study args...` and waits for its ready line; ok()
+    /// says whether it came.
+    ServerProcess(const std::string& study, const std::vector<std::string>& args,
+                  const std::string& scratchDir);
+    ~ServerProcess();
+
+    bool ok() const { return port_ != 0; }
+    std::uint16_t port() const { return port_; }
+    const std::string& address() const { return address_; }
+    const std::string& token() const { return token_; }
+    const std::string& readyLine() const { return readyLine_; }
+    /// Everything the server wrote to stderr so far.
+    std::string log() const;
+    /// SIGTERM, then waits; returns the exit code (-1 when it crashed or hung).
+    int terminate();
+
+private:
+    QProcess process_;
+    std::string stderrPath_;
+    std::string readyLine_;
+    std::string address_;
+    std::string token_;
+    std::uint16_t port_ = 0;
+};
+
+/// The prepared small phantom study of the `small_study` ctest fixture, or "" if missing.
+std::string smallStudyDir();
+/// A fresh scratch folder under WVC_TEST_TMP.
+std::string scratchDir(const std::string& name);
+
+} // namespace wvc::test

@@ -1,0 +1,175 @@
+// Hostile and careless clients: each closes only its own connection (with a logged reason)
+// while a well-behaved client keeps getting frames; a stalled client does not hold others up.
+#include "ServerTestSupport.h"
+
+#include "wvc/protocol/MessageEncoder.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+using namespace wvc;
+using namespace wvc::protocol;
+using namespace wvc::test;
+
+namespace {
+
+std::vector<std::uint8_t> header(std::uint16_t type, std::uint32_t length) {
+    std::vector<std::uint8_t> h(kMagic, kMagic + 4);
+    for (std::uint8_t b :
+         {std::uint8_t{1}, std::uint8_t{0}, static_cast<std::uint8_t>(type), std::uint8_t{0}})
+        h.push_back(b);
+    for (int i = 0; i < 4; ++i)
+        h.push_back(static_cast<std::uint8_t>((length >> (8 * i)) & 0xff));
+    return h;
+}
+
+/// The good client still gets a complete series.
+void expectStillServed(TestClient& good) {
+    const std::vector<Frame> frames = good.collect(good.send(play(2)));
+    EXPECT_EQ(frames.size(), 2u);
+}
+
+/// Runs `attack` on a fresh connection and expects it closed with `reason`.
+void expectRefused(ServerFixture& server, TestClient& good, RefusalReason reason,
+                   const std::function<void(RawChannel&)>& attack, const std::string& logText) {
+    SCOPED_TRACE(refusalReasonName(reason));
+    RawChannel bad;
+    ASSERT_TRUE(bad.connectTo(server.port()));
+    attack(bad);
+    std::optional<Message> last;
+    EXPECT_TRUE(bad.waitClosed(4000, &last));
+    ASSERT_TRUE(last && std::holds_alternative<Refusal>(*last));
+    EXPECT_EQ(std::get<Refusal>(*last).reason, reason);
+    EXPECT_TRUE(server.logged(logText)) << logText;
+    expectStillServed(good);
+}
+
+} // namespace
+
+TEST(ServerHostile, WrongTokenIsRefusedAndLogged) {
+    ServerFixture server;
+    TestClient good;
+    good.connect(server.port(), server.token());
+    expectRefused(
+        server, good, RefusalReason::BadToken,
+        [](RawChannel& bad) {
+            Hello hello;
+            hello.token = "guess";
+            bad.send(hello);
+        },
+        "wrong access token");
+    EXPECT_EQ(server.clientCount(), 1);
+}
+
+TEST(ServerHostile, MalformedInputClosesOnlyThatConnection) {
+    ServerFixture server;
+    TestClient good;
+    good.connect(server.port(), server.token());
+    const auto raw = [](std::vector<std::uint8_t> bytes) {
+        return [bytes](RawChannel& bad) { bad.sendRaw(bytes); };
+    };
+    expectRefused(server, good, RefusalReason::ProtocolViolation,
+                  raw(header(static_cast<std::uint16_t>(MessageType::Command), 0x7fffffff)),
+                  "oversized message");
+    expectRefused(server, good, RefusalReason::ProtocolViolation, raw(header(77, 4)),
+                  "unknown message type");
+    expectRefused(server, good, RefusalReason::ProtocolViolation,
+                  raw(header(static_cast<std::uint16_t>(MessageType::Frame), 10)),
+                  "unexpected message type");
+    expectRefused(server, good, RefusalReason::ProtocolViolation,
+                  raw(std::vector<std::uint8_t>(64, 'A')), "bad magic");
+    Command early = play();
+    expectRefused(server, good, RefusalReason::ProtocolViolation,
+                  raw(MessageEncoder::encode(early)), "expected a hello, got command");
+}
+
+TEST(ServerHostile, CommandChannelNeedsAKnownIdAndItsSecret) {
+    ServerFixture server;
+    TestClient good;
+    const Welcome w = good.connect(server.port(), server.token());
+    expectRefused(
+        server, good, RefusalReason::UnknownClient,
+        [](RawChannel& bad) {
+            bad.send(CommandHello{4242, Secret{}});
+        },
+        "unknown client id");
+    expectRefused(
+        server, good, RefusalReason::UnknownClient,
+        [&w](RawChannel& bad) {
+            bad.send(CommandHello{w.clientId, Secret{}});
+        },
+        "wrong secret");
+    expectRefused(
+        server, good, RefusalReason::UnknownClient,
+        [&w](RawChannel& bad) {
+            bad.send(CommandHello{w.clientId, w.secret});
+        },
+        "already has a command channel");
+}
+
+TEST(ServerHostile, SlowLorisAndFloodsAreCut) {
+    ServerFixture server;
+    TestClient good;
+    good.connect(server.port(), server.token());
+    // Half a hello, then nothing: the handshake timeout (1.5 s in tests) closes it.
+    expectRefused(
+        server, good, RefusalReason::Timeout,
+        [](RawChannel& bad) {
+            Hello hello;
+            hello.token = "x";
+            std::vector<std::uint8_t> bytes = MessageEncoder::encode(hello);
+            bytes.resize(bytes.size() / 2);
+            bad.sendRaw(bytes);
+        },
+        "no hello within the handshake timeout");
+    // Thousands of keep-alives in one go.
+    expectRefused(
+        server, good, RefusalReason::Flood,
+        [](RawChannel& bad) {
+            std::vector<std::uint8_t> bytes;
+            for (int i = 0; i < 3000; ++i)
+                MessageEncoder::encodeInto(KeepAlive{}, bytes);
+            bad.sendRaw(bytes);
+        },
+        "messages per second");
+}
+
+TEST(ServerHostile, HelloWithoutCommandChannelTimesOut) {
+    ServerFixture server;
+    RawChannel lonely;
+    ASSERT_TRUE(lonely.connectTo(server.port()));
+    Hello hello;
+    hello.token = server.token();
+    lonely.send(hello);
+    std::optional<Message> last;
+    EXPECT_TRUE(lonely.waitClosed(4000, &last));
+    ASSERT_TRUE(last && std::holds_alternative<Refusal>(*last));
+    EXPECT_EQ(std::get<Refusal>(*last).reason, RefusalReason::Timeout);
+    EXPECT_EQ(server.clientCount(), 0);
+}
+
+TEST(ServerHostile, StalledClientDoesNotSlowAnother) {
+    ServerFixture server(400);
+    TestClient stalled, busy;
+    stalled.connect(server.port(), server.token(), 0, FrameSizeMode::Full); // raw: 829 KB/frame
+    busy.connect(server.port(), server.token(), 0, FrameSizeMode::Half);
+    stalled.rendering.socket().setReadBufferSize(1); // stop reading the rendering channel
+    for (int i = 0; i < 40; ++i)
+        stalled.send(play(5));
+    std::vector<Frame> got;
+    for (int i = 0; i < 30; ++i) {
+        const std::vector<Frame> series = busy.collect(busy.send(play(5)));
+        got.insert(got.end(), series.begin(), series.end());
+    }
+    ASSERT_EQ(got.size(), 150u);
+    for (std::size_t i = 0; i < got.size(); ++i)
+        EXPECT_EQ(got[i].cameraIndex, static_cast<int>(i) + 1);
+    // The stalled client asked for 200 full frames; rendering for it stopped once its
+    // unsent bytes passed the 8 MiB limit (plus what the kernel buffers took).
+    const int stalledFrames = server.stats()->fullRenders.load();
+    RecordProperty("stalled_frames_rendered", stalledFrames);
+    EXPECT_LT(stalledFrames, 60);
+    EXPECT_GT(stalledFrames, 0);
+    EXPECT_EQ(server.clientCount(), 2);
+}

@@ -1,0 +1,33 @@
+# Rendering tests (label render) and the wvc-render CLI test (label app).
+if(NOT TARGET wvc_rendering)
+  return()
+endif()
+
+# Fixture `small_study`: <build>/test-data/small-study, the small phantom (seed 1) prepared
+# by wvc-phantom and wvc-prepare. Tests that read it: FIXTURES_REQUIRED small_study.
+if(TARGET wvc-phantom AND TARGET wvc-prepare)
+  add_test(NAME render_small_study_setup
+    COMMAND ${CMAKE_COMMAND} -DPHANTOM=$<TARGET_FILE:wvc-phantom>
+      -DPREPARE=$<TARGET_FILE:wvc-prepare> -DDATA=${CMAKE_BINARY_DIR}/test-data
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/MakeSmallStudy.cmake)
+  set_tests_properties(render_small_study_setup PROPERTIES FIXTURES_SETUP small_study
+    LABELS "render;app" TIMEOUT 300)
+endif()
+
+add_library(wvc_render_test_support STATIC RenderTestSupport.cxx SyntheticStudy.cxx)
+target_include_directories(wvc_render_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wvc_render_test_support PUBLIC wvc_rendering wvc_study VTK::FiltersCore)
+
+set(render_tests test_render_geometry test_render_compose test_render_baselines)
+foreach(t IN LISTS render_tests)
+  wvc_add_test(NAME ${t} LABEL render SOURCES ${t}.cxx
+    LIBS wvc_render_test_support GTest::gtest_main TIMEOUT 120)
+  set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED small_study)
+endforeach()
+
+if(TARGET wvc-render)
+  wvc_add_test(NAME test_wvc_render_cli LABEL app SOURCES test_wvc_render_cli.cxx
+    LIBS wvc_render_test_support GTest::gtest_main TIMEOUT 120)
+  set_tests_properties(test_wvc_render_cli PROPERTIES FIXTURES_REQUIRED small_study)
+  add_dependencies(test_wvc_render_cli wvc-render)
+endif()

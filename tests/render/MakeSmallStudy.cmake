@@ -1,0 +1,21 @@
+# ctest fixture `small_study`: the small phantom prepared by the real programs, once.
+# cmake -DPHANTOM=<wvc-phantom> -DPREPARE=<wvc-prepare> -DDATA=<build>/test-data -P this
+set(ct "${DATA}/small/ct.nii.gz")
+set(study "${DATA}/small-study")
+if(EXISTS "${study}/study.json")
+  file(TIMESTAMP "${study}/study.json" made UTC)
+  if(NOT "${PHANTOM}" IS_NEWER_THAN "${study}/study.json" AND
+     NOT "${PREPARE}" IS_NEWER_THAN "${study}/study.json")
+    message(STATUS "small study up to date (${made}): ${study}")
+    return()
+  endif()
+endif()
+file(MAKE_DIRECTORY "${DATA}/small")
+execute_process(COMMAND "${PHANTOM}" -o "${ct}" --size small --seed 1 RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "wvc-phantom failed (${rc})")
+endif()
+execute_process(COMMAND "${PREPARE}" "${ct}" -o "${study}" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "wvc-prepare failed (${rc})")
+endif()

@@ -1,0 +1,81 @@
+#pragma once
+/// @file HandheldWindow.h
+/// @brief The handheld viewer (paper Fig. 3b-g): the composed frame with overlays, the
+/// control panel, and the session with the server behind them.
+
+#include "wvc/client/DecodedFrame.h"
+#include "wvc/client/ViewerError.h"
+#include "wvc/client/ViewerSettings.h"
+
+#include <QPointF>
+#include <QVector>
+#include <QWidget>
+
+class QTimer;
+
+namespace wvc {
+
+class ControlPanel;
+class FrameView;
+class RemoteSession;
+
+/// @brief 480x640 (VGA) or 240x320 (QVGA) viewer window. Taps on a small view make it the
+/// main view; drags on the main view go to the server as pen positions (it generates the
+/// intermediate frames); play/pause, direction, flip, frame size and series length come from
+/// the control panel. After a dropped connection it reconnects and resumes where it was.
+class HandheldWindow : public QWidget {
+    Q_OBJECT
+public:
+    enum class Screen { Vga, Qvga };
+    explicit HandheldWindow(Screen screen = Screen::Vga, QWidget* parent = nullptr);
+    ~HandheldWindow() override;
+
+    /// Connects to the server in `settings` (and remembers it as the last server).
+    void connectTo(const ViewerSettings& settings);
+    void setRgb565(bool on);
+    bool rgb565() const { return rgb565_; }
+    FrameView* frameView() const { return view_; }
+    ControlPanel* controlPanel() const { return panel_; }
+    RemoteSession* session() const { return session_; }
+    /// What the window shows as its error or status message (empty when none).
+    QString message() const { return message_; }
+    /// The frame on screen as drawn (image after RGB565 if on), without overlays.
+    DecodedFramePtr currentFrame() const { return current_; }
+
+signals:
+    void frameDisplayed(wvc::DecodedFramePtr frame);
+    void connectionFailed(const QString& message);
+
+protected:
+    void contextMenuEvent(QContextMenuEvent* event) override;
+
+private:
+    void wireSession();
+    void wirePanel();
+    void wireView();
+    void onFrame(DecodedFramePtr frame);
+    void onFailed(ViewerErrorKind kind, const QString& message);
+    void onReady();
+    void flushDrag(bool penUp);
+    void showMessage(const QString& message);
+    void updateStatus();
+    double toFullFrame() const;
+
+    Screen screen_;
+    ViewerSettings settings_;
+    RemoteSession* session_ = nullptr;
+    FrameView* view_;
+    ControlPanel* panel_;
+    QTimer* dragTimer_;
+    QTimer* reconnectTimer_;
+    QVector<QPointF> dragPoints_;
+    bool dragZoom_ = false;
+    bool rgb565_ = false;
+    bool resume_ = false;
+    int resumeCamera_ = -1;
+    int reconnectTries_ = 0;
+    DecodedFramePtr current_;
+    QString message_;
+};
+
+} // namespace wvc
