@@ -115,6 +115,8 @@ const char* headlessUsage() {
            "         [--tls] [--tls-ca CA.pem] [--tls-pin SHA256] [--name NAME]\n"
            "Connects, shows one still (refresh), then does the drag, then plays N frames in\n"
            "series of S (pausing once after K of them when asked), then says goodbye.\n"
+           "Drag positions are full-frame (480x576) pixels. --timeout: longest silence from\n"
+           "the server while waiting for an answer (default 120 s).\n"
            "Exits 0 on success; otherwise prints one line and exits non-zero.\n";
 }
 

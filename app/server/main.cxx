@@ -8,6 +8,7 @@
 #include "wvc/study/StudyFolder.h"
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QSocketNotifier>
 
 #include <csignal>
@@ -37,6 +38,13 @@ void quitOnSignals(QCoreApplication& app) {
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     std::signal(SIGPIPE, SIG_IGN);
+}
+
+void flushBriefly(QCoreApplication& app) {
+    QElapsedTimer timer;
+    timer.start();
+    while (timer.elapsed() < 300)
+        app.processEvents(QEventLoop::AllEvents, 50);
 }
 
 wvc::ServerConfig configFor(const wvc::ServerOptions& o, const wvc::Study& study) {
@@ -72,6 +80,7 @@ int run(int argc, char** argv) {
         std::cout << server.readyLine() << std::endl;
         code = app.exec();
         server.stop();
+        flushBriefly(app); // lets the "shutting down" refusals reach the clients
         std::cerr << "wvc-server: stopped" << std::endl;
     }
     return code;

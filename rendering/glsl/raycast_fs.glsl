@@ -11,6 +11,10 @@
 
 in vec2 ndcXY;
 
+// Fine steps between looks at the distance field once a jump fell short (any value keeps the
+// image exact; it only trades distance-field reads against missed jumps).
+#define SKIP_RECHECK_STEPS 2
+
 uniform mat4 u_ndcToWorld;       // inverse of the camera's world -> NDC matrix
 uniform mat4 u_worldToNdc;       // the camera's world -> NDC matrix
 uniform mat4 u_worldToIndex;     // world (mm) -> voxel index space of the volume
@@ -104,26 +108,46 @@ void main()
   while (budget > 0 && acc.a < 0.99)
   {
     bool found = false;
-    for (; budget > 0; --budget)
+    while (budget > 0)
     {
-      vec3 p = o + (tEnter + float(k) * u_step) * d;
-      if (tEnter + float(k) * u_step > tExit)
-        break;
+      // Jump phase: distance-field reads only, while the wall is far enough.
       if (u_skipping != 0)
       {
-        float jump = wallDistanceMm(p) - u_skipMargin;
-        if (jump >= u_step)
+        for (; budget > 0; --budget)
         {
+          float t = tEnter + float(k) * u_step;
+          if (t > tExit)
+            break;
+          float jump = wallDistanceMm(o + t * d) - u_skipMargin;
+          if (jump < u_step)
+            break;
           k += int(jump / u_step);
-          continue;
         }
       }
-      if (sampleHu(p) > u_firstVisibleHu)
+      // Fine phase: one CT sample per step until one can be visible; every few steps a look
+      // at the distance field sends the ray back to jumping when the wall is far again.
+      bool jumpAgain = false;
+      for (int n = 1; budget > 0; --budget, ++n)
       {
-        found = true;
-        break;
+        float t = tEnter + float(k) * u_step;
+        if (t > tExit)
+          break;
+        vec3 p = o + t * d;
+        if (sampleHu(p) > u_firstVisibleHu)
+        {
+          found = true;
+          break;
+        }
+        k += 1;
+        if (u_skipping != 0 && n % SKIP_RECHECK_STEPS == 0 &&
+            wallDistanceMm(p + u_step * d) - u_skipMargin >= u_step)
+        {
+          jumpAgain = true;
+          break;
+        }
       }
-      k += 1;
+      if (!jumpAgain)
+        break;
     }
     if (!found)
       break;

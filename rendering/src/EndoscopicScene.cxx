@@ -1,5 +1,7 @@
 #include "wvc/rendering/EndoscopicScene.h"
 
+#include "RenderCleansing.h"
+
 #include "wvc/core/Error.h"
 #include "wvc/rendering/ColonTransferFunction.h"
 #include "wvc/rendering/DistanceFieldRayCastMapper.h"
@@ -21,7 +23,7 @@ namespace wvc {
 
 namespace {
 
-constexpr double kStepFraction = 0.5; ///< sample distance / smallest voxel edge, both mappers
+constexpr double kStepFraction = 0.25; ///< sample distance / smallest voxel edge, both mappers
 
 std::vector<CenterlinePoint> checkedPath(const Study& study) {
     if (!study.ct)
@@ -59,14 +61,15 @@ vtkSmartPointer<vtkActor> makeCenterlineActor(vtkPolyData* line) {
 
 EndoscopicScene::EndoscopicScene(const Study& study, MapperKind kind)
     : kind_(kind), camera_(checkedPath(study)) {
+    vtkSmartPointer<vtkImageData> ct = RenderCleansing::displayCt(study);
     if (kind == MapperKind::Wvc) {
         wvcMapper_ = vtkSmartPointer<DistanceFieldRayCastMapper>::New();
-        wvcMapper_->SetInputData(study.ct);
+        wvcMapper_->SetInputData(ct);
         wvcMapper_->SetDistanceField(study.distance);
         wvcMapper_->SetStepFraction(kStepFraction);
         mapper_ = wvcMapper_;
     } else {
-        mapper_ = makeStockMapper(study.ct);
+        mapper_ = makeStockMapper(ct);
     }
     volume_ = vtkSmartPointer<vtkVolume>::New();
     volume_->SetMapper(mapper_);

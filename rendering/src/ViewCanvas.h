@@ -4,8 +4,6 @@
 /// in its own tile (a viewport), and reads back colours and depths per tile. Private to
 /// wvc_rendering.
 
-#include <cstddef> // before RgbImage.h, which uses size_t without it
-
 #include "wvc/core/Overlay.h"
 #include "wvc/core/RgbImage.h"
 

@@ -20,9 +20,10 @@
 namespace wvc {
 namespace {
 
-constexpr long long kMinLumenVoxels = 100;      ///< fewer: "too small"
-constexpr long long kFineSearchLimit = 750'000; ///< more lumen voxels: search at factor 2
-constexpr double kMinPieceFraction = 0.002;     ///< of the largest piece, else ignored
+constexpr long long kMinLumenVoxels = 100;        ///< fewer: "too small"
+constexpr long long kMaxSearchNodes = 750'000;    ///< lumen nodes the path search may use
+constexpr long long kMaxSearchCells = 24'000'000; ///< grid cells the search graph may index
+constexpr double kMinPieceFraction = 0.002;       ///< of the largest piece, else ignored
 constexpr int kMinPieceNodes = 8;
 constexpr size_t kMaxPieces = 32;     ///< a colon is never in more pieces; the rest is noise
 constexpr double kRectumTieMm = 15.0; ///< ends this close in height are a tie
@@ -40,6 +41,16 @@ const uint8_t* maskBytes(vtkImageData* mask, std::vector<uint8_t>& copy) {
     for (vtkIdType v = 0; v < scalars->GetNumberOfTuples(); ++v)
         copy[size_t(v)] = scalars->GetTuple1(v) != 0 ? 1 : 0;
     return copy.data();
+}
+
+/// Coarsening of the search grid (1 = full grid) that keeps the search fast and its index
+/// small: a few seconds and under 100 MB whatever the volume.
+int searchFactor(long long lumenVoxels, long long voxels) {
+    int factor = 1;
+    while (factor < 4 && (lumenVoxels / (factor * factor * factor) > kMaxSearchNodes ||
+                          voxels / (factor * factor * factor) > kMaxSearchCells))
+        ++factor;
+    return factor;
 }
 
 /// Patient LPS coordinates (up to a translation) of a grid position in mm.
@@ -222,7 +233,7 @@ CenterlineResult CenterlineExtractor::extract(vtkImageData* lumen,
     const std::array<double, 3> spacing{s[0], s[1], s[2]};
     progress("centerline", 0.0);
 
-    int factor = lumenVoxels > kFineSearchLimit ? 2 : 1;
+    int factor = searchFactor(lumenVoxels, (long long)count);
     CenterlineGraph graph(mask, distanceMm.data(), dims, spacing, factor);
     if (graph.nodeCount() < kMinPieceNodes) {
         factor = 1;

@@ -60,7 +60,8 @@ private:
     Progress progress_;
     int threads_;
     int siAxis_ = 2;
-    int superiorFace_ = 5; ///< face index (LumenComponents::Component::touches)
+    std::array<int, 3> keptLo_{}, keptHi_{}; ///< bounding box of the kept gas
+    int superiorFace_ = 5;                   ///< face index (LumenComponents::Component::touches)
     double spacing_[3] = {1, 1, 1};
     double voxelMm3_ = 1.0;
     std::vector<std::int16_t> smooth_;
@@ -243,38 +244,55 @@ void Segmentation::selectGas() {
                            std::to_string(stats_.lungComponents) +
                            " lung region(s)) is less than " + formatMl(o_.minColonMl));
     comps.paint(flags_, keep, kLumen);
+    keptLo_ = {g_.nx, g_.ny, g_.nz};
+    keptHi_ = {-1, -1, -1};
+    for (std::size_t c = 0; c < keep.size(); ++c)
+        for (int a = 0; a < 3 && keep[c]; ++a) {
+            keptLo_[a] = std::min(keptLo_[a], comps.components()[c].lo[a]);
+            keptHi_[a] = std::max(keptHi_[a], comps.components()[c].hi[a]);
+        }
 }
 
 void Segmentation::growBoundary() {
+    // Only voxels within growVoxels of the kept gas's bounding box can join.
+    std::array<int, 3> lo{}, hi{};
+    const int n[3] = {g_.nx, g_.ny, g_.nz};
+    for (int a = 0; a < 3; ++a) {
+        lo[a] = std::max(0, keptLo_[a] - o_.growVoxels);
+        hi[a] = std::min(n[a] - 1, keptHi_[a] + o_.growVoxels);
+    }
+    const LumenGrid box{hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1};
     const auto limit = std::int16_t(std::clamp(o_.boundaryHu, -32768.0, 32767.0));
-    std::vector<std::uint8_t> grow(g_.voxels(), 0);
+    std::vector<std::uint8_t> grow(box.voxels(), 0);
     const std::size_t sy = std::size_t(g_.nx), sz = sy * g_.ny;
     for (int it = 0; it < o_.growVoxels; ++it) {
-        LumenVolumeOps::parallelFor(g_.nz, threads_, [&](int k0, int k1) {
-            for (int k = k0; k < k1; ++k)
-                for (int j = 0; j < g_.ny; ++j)
-                    for (int i = 0; i < g_.nx; ++i) {
+        LumenVolumeOps::parallelFor(box.nz, threads_, [&](int k0, int k1) {
+            for (int k = lo[2] + k0; k < lo[2] + k1; ++k)
+                for (int j = lo[1]; j <= hi[1]; ++j)
+                    for (int i = lo[0]; i <= hi[0]; ++i) {
                         const std::size_t v = g_.index(i, j, k);
                         if ((flags_[v] & (kLumen | kOutside)) || smooth_[v] >= limit)
                             continue;
-                        grow[v] = (i > 0 && (flags_[v - 1] & kLumen)) ||
-                                  (i + 1 < g_.nx && (flags_[v + 1] & kLumen)) ||
-                                  (j > 0 && (flags_[v - sy] & kLumen)) ||
-                                  (j + 1 < g_.ny && (flags_[v + sy] & kLumen)) ||
-                                  (k > 0 && (flags_[v - sz] & kLumen)) ||
-                                  (k + 1 < g_.nz && (flags_[v + sz] & kLumen));
+                        grow[box.index(i - lo[0], j - lo[1], k - lo[2])] =
+                            (i > 0 && (flags_[v - 1] & kLumen)) ||
+                            (i + 1 < g_.nx && (flags_[v + 1] & kLumen)) ||
+                            (j > 0 && (flags_[v - sy] & kLumen)) ||
+                            (j + 1 < g_.ny && (flags_[v + sy] & kLumen)) ||
+                            (k > 0 && (flags_[v - sz] & kLumen)) ||
+                            (k + 1 < g_.nz && (flags_[v + sz] & kLumen));
                     }
         });
-        for (std::size_t v = 0; v < grow.size(); ++v)
-            if (grow[v]) {
-                flags_[v] |= kLumen;
-                grow[v] = 0;
+        for (int k = lo[2]; k <= hi[2]; ++k)
+            for (int j = lo[1]; j <= hi[1]; ++j) {
+                std::uint8_t* mark = &grow[box.index(0, j - lo[1], k - lo[2])];
+                std::uint8_t* f = &flags_[g_.index(lo[0], j, k)];
+                for (int i = 0; i < box.nx; ++i) {
+                    f[i] |= mark[i] ? kLumen : 0;
+                    stats_.gasVoxels += it + 1 == o_.growVoxels && (f[i] & kLumen);
+                    mark[i] = 0;
+                }
             }
     }
-    long long gas = 0;
-    for (auto f : flags_)
-        gas += (f & kLumen) != 0;
-    stats_.gasVoxels = gas;
 }
 
 void Segmentation::cleanse() {
@@ -337,11 +355,17 @@ vtkSmartPointer<vtkImageData> Segmentation::makeMask() {
     mask->SetOrigin(ct_->GetOrigin());
     mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
     auto* out = static_cast<std::uint8_t*>(mask->GetScalarPointer());
+    std::vector<long long> counts(std::size_t(g_.nz), 0);
+    LumenVolumeOps::parallelFor(g_.nz, threads_, [&](int k0, int k1) {
+        for (int k = k0; k < k1; ++k)
+            for (std::size_t v = g_.index(0, 0, k); v < g_.index(0, 0, k + 1); ++v) {
+                out[v] = (flags_[v] & kLumen) ? 1 : 0;
+                counts[k] += out[v];
+            }
+    });
     long long n = 0;
-    for (std::size_t v = 0; v < flags_.size(); ++v) {
-        out[v] = (flags_[v] & kLumen) ? 1 : 0;
-        n += out[v];
-    }
+    for (long long c : counts)
+        n += c;
     mask->GetPointData()->GetScalars()->SetName("lumen");
     stats_.lumenVoxels = n;
     return mask;

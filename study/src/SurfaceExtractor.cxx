@@ -181,7 +181,7 @@ vtkSmartPointer<vtkPolyData> SurfaceExtractor::extract(vtkImageData* lumen, cons
         return vtkSmartPointer<vtkPolyData>::New();
     // Flying edges gives about two triangles per boundary voxel at full resolution.
     int f = 1;
-    while (f < 4 && 2.0 * double(e.boundary) / double(f * f) > 3.0 * o.maxTriangles)
+    while (f < 4 && 2.0 * double(e.boundary) / double(f * f) > 1.5 * o.maxTriangles)
         ++f;
     const int threads =
         o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));

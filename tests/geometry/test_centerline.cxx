@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <random>
 
 namespace {
@@ -98,6 +99,8 @@ AxisError axisError(const Phantom& ph, const wvc::CenterlineResult& r, const Cur
         e.mean += d / double(r.points.size());
         e.max = std::max(e.max, d);
     }
+    std::cout << "[ axis distance ] mean " << e.mean << " mm, max " << e.max << " mm over "
+              << r.points.size() << " points\n";
     return e;
 }
 

@@ -9,6 +9,7 @@
 #include "wvc/rendering/DistanceFieldRayCastMapper.h"
 #include "wvc/rendering/EndoscopicScene.h"
 
+#include <vtkMatrix4x4.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
 
@@ -60,7 +61,7 @@ TEST(MapperRender, SkippingDoesNotChangeTheImageOverAFlyThrough) {
     double worst = 99.0;
     for (int f = 0; f < frames; ++f) {
         NavigationState s = at(2 + f * (count * 3 / 4) / frames); // the end looks out of the box
-        s.yawDeg = float(f % 5) * 6.0f - 12.0f; // look around a little too
+        s.yawDeg = float(f % 5) * 6.0f - 12.0f;                   // look around a little too
         scene.setNavigation(s);
         scene.setSkipping(true);
         const RgbFrame skipped = view.render();
@@ -255,4 +256,33 @@ TEST(MapperRender, SurvivesResizesAndStudyChanges) {
     const RgbFrame unskipped = view.render();
     EXPECT_GE(errors->count, 1);
     EXPECT_GE(psnrRgb(unskipped, expected), 40.0);
+}
+
+TEST(MapperRender, HonoursTheVolumeMatrix) {
+    // Moving and turning the volume and the camera together leaves the image unchanged.
+    EndoscopicScene scene(tube());
+    OffscreenView view(scene.renderer(), kSide, kSide);
+    const CameraPose pose = scene.pose(at(25));
+    scene.setPose(pose);
+    const RgbFrame before = view.render();
+    vtkVolume* volume = scene.volume();
+    volume->SetOrigin(pose.eye.x, pose.eye.y, pose.eye.z);
+    volume->RotateWXYZ(90.0, 0.0, 0.0, 1.0);
+    volume->SetPosition(7.0, -3.0, 5.0);
+    vtkMatrix4x4* m = volume->GetMatrix();
+    auto moved = [m](const glm::dvec3& p) {
+        const double in[4] = {p.x, p.y, p.z, 1.0};
+        double out[4];
+        m->MultiplyPoint(in, out);
+        return glm::dvec3(out[0], out[1], out[2]);
+    };
+    CameraPose turned = pose;
+    turned.eye = moved(pose.eye);
+    turned.focal = moved(pose.focal);
+    turned.up = moved(pose.eye + pose.up) - turned.eye;
+    scene.setPose(turned);
+    const RgbFrame after = view.render();
+    EXPECT_GE(psnrRgb(before, after), 40.0);
+    volume->SetPosition(27.0, -3.0, 5.0); // the camera now sits in tissue beside the tube
+    EXPECT_LT(psnrRgb(before, view.render()), 20.0);
 }

@@ -23,3 +23,10 @@ if(TARGET wvc-server)
   set_tests_properties(test_server_e2e PROPERTIES FIXTURES_REQUIRED small_study)
   add_dependencies(test_server_e2e wvc-server)
 endif()
+if(TARGET wvc-server AND TARGET wvc-client)
+  wvc_add_test(NAME test_server_client_e2e LABEL remote
+    SOURCES test_server_client_e2e.cxx ServerProcess.cxx
+    LIBS wvc_server_test_support nlohmann_json::nlohmann_json TIMEOUT 240)
+  set_tests_properties(test_server_client_e2e PROPERTIES FIXTURES_REQUIRED small_study)
+  add_dependencies(test_server_client_e2e wvc-server wvc-client)
+endif()

@@ -142,6 +142,7 @@ TEST(Protocol, EveryCommandKindRoundTrips) {
     commands[7] = dragCommand();
     commands[7].kind = CommandKind::ZoomDrag;
     commands[7].penUp = true;
+    commands[7].intermediate = false;
     commands[8].sizeMode = FrameSizeMode::Half;
     commands[9].seriesLength = 30;
     commands[10].codec = 4;

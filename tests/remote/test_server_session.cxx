@@ -138,6 +138,14 @@ TEST(ServerSession, DragGivesTheFigureSevenIntermediateFrames) {
         c.collect(c.send(drag(CommandKind::ZoomDrag, {{383, 115}, {383, 147}}, false)));
     ASSERT_EQ(more.size(), 5u); // |dy| = 32 -> N = 5
     EXPECT_EQ(more.back().size, FrameSize::Half);
+    // Without intermediate frames (the paper's baseline): one frame per pen event after p0.
+    Command plain = drag(CommandKind::RotateDrag, pen);
+    plain.intermediate = false;
+    const std::vector<Frame> baseline = c.collect(c.send(plain));
+    ASSERT_EQ(baseline.size(), 3u);
+    EXPECT_FLOAT_EQ(baseline[0].penX, 110);
+    EXPECT_FLOAT_EQ(baseline[2].penY, 115);
+    EXPECT_EQ(baseline[2].size, FrameSize::Full);
 }
 
 TEST(ServerSession, FrameSizeModesAndStills) {

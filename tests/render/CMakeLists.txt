@@ -25,6 +25,9 @@ foreach(t IN LISTS render_tests)
   set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED small_study)
 endforeach()
 
+wvc_add_test(NAME test_overlay_painter LABEL unit SOURCES test_overlay_painter.cxx
+  LIBS wvc_rendering GTest::gtest_main TIMEOUT 60)
+
 if(TARGET wvc-render)
   wvc_add_test(NAME test_wvc_render_cli LABEL app SOURCES test_wvc_render_cli.cxx
     LIBS wvc_render_test_support GTest::gtest_main TIMEOUT 120)

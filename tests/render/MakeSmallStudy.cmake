@@ -1,21 +1,30 @@
-# ctest fixture `small_study`: the small phantom prepared by the real programs, once.
+# ctest fixture `small_study`: the small phantom prepared by the real programs, remade only
+# when either program changed (a stamp file records the programs' timestamps; comparing
+# file times directly is unreliable where the file system's clock drifts).
 # cmake -DPHANTOM=<wvc-phantom> -DPREPARE=<wvc-prepare> -DDATA=<build>/test-data -P this
 set(ct "${DATA}/small/ct.nii.gz")
 set(study "${DATA}/small-study")
-if(EXISTS "${study}/study.json")
-  file(TIMESTAMP "${study}/study.json" made UTC)
-  if(NOT "${PHANTOM}" IS_NEWER_THAN "${study}/study.json" AND
-     NOT "${PREPARE}" IS_NEWER_THAN "${study}/study.json")
-    message(STATUS "small study up to date (${made}): ${study}")
+set(stamp "${DATA}/small-study.stamp")
+file(TIMESTAMP "${PHANTOM}" phantomTime "%Y-%m-%dT%H:%M:%S" UTC)
+file(TIMESTAMP "${PREPARE}" prepareTime "%Y-%m-%dT%H:%M:%S" UTC)
+file(SIZE "${PHANTOM}" phantomSize)
+file(SIZE "${PREPARE}" prepareSize)
+set(wanted "${phantomTime} ${phantomSize} ${prepareTime} ${prepareSize}")
+if(EXISTS "${study}/study.json" AND EXISTS "${stamp}")
+  file(READ "${stamp}" have)
+  if(have STREQUAL wanted)
+    message(STATUS "small study up to date: ${study}")
     return()
   endif()
 endif()
+file(REMOVE "${stamp}")
 file(MAKE_DIRECTORY "${DATA}/small")
 execute_process(COMMAND "${PHANTOM}" -o "${ct}" --size small --seed 1 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "wvc-phantom failed (${rc})")
 endif()
-execute_process(COMMAND "${PREPARE}" "${ct}" -o "${study}" RESULT_VARIABLE rc)
+execute_process(COMMAND "${PREPARE}" "${ct}" -o "${study}" --force RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "wvc-prepare failed (${rc})")
 endif()
+file(WRITE "${stamp}" "${wanted}")

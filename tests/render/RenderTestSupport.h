@@ -3,8 +3,6 @@
 /// @brief Shared helpers of the rendering tests: the small phantom study of the ctest fixture
 /// `small_study`, baseline comparison, PSNR, tile extraction.
 
-#include <cstddef> // before RgbImage.h, which uses size_t without it
-
 #include "wvc/core/Overlay.h"
 #include "wvc/core/RgbImage.h"
 #include "wvc/study/Study.h"

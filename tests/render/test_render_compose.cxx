@@ -17,6 +17,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 using namespace wvc;
 using wvc::test::RenderTestSupport;
@@ -92,6 +94,37 @@ glm::dvec2 projectWith(vtkCamera* cam, const glm::dvec3& p, int w, int h, double
     return {(out[0] / out[3] + 1) * 0.5 * w, (1 - out[1] / out[3]) * 0.5 * h};
 }
 
+glm::dvec3 pathAt(const Study& s, int i) {
+    const auto& p = s.path[static_cast<size_t>(i)].xyzMm;
+    return {p[0], p[1], p[2]};
+}
+
+/// Camera positions a little before the `n` sharpest bends of the path (the direction 15 mm
+/// behind vs 15 mm ahead), at least 40 mm apart: there the wall hides part of the centerline.
+std::vector<int> posesBeforeBends(const Study& s, int n) {
+    const int count = static_cast<int>(s.path.size());
+    std::vector<std::pair<double, int>> turns;
+    const int span = 15; // about 15 mm at 1 mm steps
+    for (int i = span; i + span < count; ++i) {
+        const glm::dvec3 a = glm::normalize(pathAt(s, i) - pathAt(s, i - span));
+        const glm::dvec3 b = glm::normalize(pathAt(s, i + span) - pathAt(s, i));
+        turns.push_back({-glm::dot(a, b), i});
+    }
+    std::sort(turns.begin(), turns.end());
+    std::vector<int> poses;
+    for (const auto& t : turns) {
+        const int cam = std::max(0, t.second - 2 * span);
+        bool far = true;
+        for (int p : poses)
+            far = far && std::abs(p - cam) >= 40;
+        if (far)
+            poses.push_back(cam);
+        if (static_cast<int>(poses.size()) == n)
+            break;
+    }
+    return poses;
+}
+
 } // namespace
 
 TEST(EndoscopicOverlay, CenterlineIsHiddenWhereTheWallIsInFront) {
@@ -103,7 +136,7 @@ TEST(EndoscopicOverlay, CenterlineIsHiddenWhereTheWallIsInFront) {
         StudyFrameSource source(*study, kind);
         const int count = static_cast<int>(study->path.size());
         int blockedSeen = 0, clearSeen = 0, clearDrawn = 0;
-        for (int index : {count / 10, count / 4, count / 2 - 20, (3 * count) / 5}) {
+        for (int index : posesBeforeBends(*study, 5)) {
             NavigationState state;
             state.cameraIndex = index;
             const ComposedFrame f = source.renderView(state, ViewType::Endoscopic, kSide, kSide);

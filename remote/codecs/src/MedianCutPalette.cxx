@@ -17,7 +17,7 @@ int keyChannel(int key, int axis) {
 }
 } // namespace
 
-MedianCutPalette::MedianCutPalette() : bins_(kBinCount, Bin{0, {0, 0, 0}}) {}
+MedianCutPalette::MedianCutPalette() = default;
 
 void MedianCutPalette::clear() {
     for (std::uint16_t key : used_)
@@ -28,6 +28,8 @@ void MedianCutPalette::clear() {
 void MedianCutPalette::add(std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint32_t weight) {
     if (weight == 0)
         return;
+    if (bins_.empty()) // allocated on first use: decode-only codec objects never need it
+        bins_.assign(kBinCount, Bin{0, {0, 0, 0}});
     const int key = binKey(r, g, b);
     Bin& bin = bins_[key];
     if (bin.count == 0)

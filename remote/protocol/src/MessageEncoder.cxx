@@ -82,7 +82,8 @@ void writeCommandFields(ByteWriter& w, const Command& c) {
         break;
     case CommandKind::RotateDrag:
     case CommandKind::ZoomDrag:
-        w.u8(c.penUp ? 1 : 0);
+        w.u8(static_cast<std::uint8_t>((c.penUp ? kDragPenUp : 0) |
+                                       (c.intermediate ? 0 : kDragNoIntermediate)));
         w.u16(static_cast<std::uint16_t>(c.pen.size()));
         for (const PenPosition& p : c.pen) {
             w.i16(p.x);

@@ -45,9 +45,9 @@ bool CommandWelcome::operator==(const CommandWelcome& o) const {
 
 bool Command::operator==(const Command& o) const {
     return std::tie(kind, seq, direction, seriesLength, frameIndex, cameraIndex, mainView, sizeMode,
-                    codec, quality, pen, penUp) ==
+                    codec, quality, pen, penUp, intermediate) ==
            std::tie(o.kind, o.seq, o.direction, o.seriesLength, o.frameIndex, o.cameraIndex,
-                    o.mainView, o.sizeMode, o.codec, o.quality, o.pen, o.penUp);
+                    o.mainView, o.sizeMode, o.codec, o.quality, o.pen, o.penUp, o.intermediate);
 }
 
 bool Frame::operator==(const Frame& o) const {

@@ -80,7 +80,10 @@ Refusal readRefusal(ByteReader& r) {
 }
 
 void readDragFields(ByteReader& r, Command& c) {
-    c.penUp = readBool(r);
+    const std::uint8_t flags = r.u8();
+    require((flags & ~(kDragPenUp | kDragNoIntermediate)) == 0, "unknown drag flags");
+    c.penUp = (flags & kDragPenUp) != 0;
+    c.intermediate = (flags & kDragNoIntermediate) == 0;
     const std::size_t count = r.u16();
     require(count >= 2 && count <= kMaxPenPositions, "drag needs 2..64 pen positions");
     c.pen.resize(count);

@@ -144,7 +144,9 @@ void CommandPlanner::planDrag(SessionState& s, const Command& c) const {
     std::vector<protocol::DragPoint> pen;
     for (const protocol::PenPosition& p : c.pen)
         pen.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
-    const std::vector<protocol::DragPoint> points = protocol::intermediatePath(pen);
+    const std::vector<protocol::DragPoint> points =
+        c.intermediate ? protocol::intermediatePath(pen)
+                       : std::vector<protocol::DragPoint>(pen.begin() + 1, pen.end());
     if (!reserveFrames(s, c, points.size()))
         return;
     const bool overview = s.settings.mainView == ViewType::Overview;

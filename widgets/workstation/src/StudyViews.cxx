@@ -10,6 +10,7 @@ StudyViews::StudyViews(std::shared_ptr<const Study> study)
     : study_(std::move(study)), endoscopic_(*study_), overview_(*study_), slices_(*study_) {
     endoscopic_.setCenterlineVisible(true);
     overview_.setPolydataOverlaysVisible(true);
+    overview_.setOpacity(0.45); // the centerline and the camera marker show through
 }
 
 void StudyViews::apply(const NavigationState& state) {

@@ -21,8 +21,10 @@ class DistanceFieldRayCastMapper;
 /// @brief The endoscopic view: the study's CT volume through the distance-field mapper (or
 /// VTK's stock GPU mapper for comparison), plus the centerline polyline, in one vtkRenderer.
 ///
-/// Both mappers use ColonTransferFunction's property and the same sample distance (half the
-/// smallest voxel edge). The renderer has a black background and VTK's automatic headlight.
+/// Both mappers render the same display CT (tagged fluid inside the lumen turned into air, so
+/// the wall beneath it shows) with ColonTransferFunction's property and the same sample
+/// distance (half the smallest voxel edge). The renderer has a black background and VTK's automatic
+/// headlight.
 class EndoscopicScene {
 public:
     enum class MapperKind { Wvc, VtkStock };

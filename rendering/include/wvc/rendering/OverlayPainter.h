@@ -3,8 +3,6 @@
 /// @brief Draws an OverlayList into an RgbImage with antialiasing: what a client does on
 /// screen, used by `wvc-render --overlay` and by tests. Each item stays inside its clip.
 
-#include <cstddef> // before RgbImage.h, which uses size_t without it
-
 #include "wvc/core/Overlay.h"
 #include "wvc/core/RgbImage.h"
 

@@ -27,6 +27,8 @@ namespace wvc {
 /// position to viewport pixels for the overlays.
 class OverviewScene {
 public:
+    /// Keeps a reference to `study`, which must outlive it. Throws InputError without a
+    /// surface.
     explicit OverviewScene(const Study& study);
     ~OverviewScene();
     OverviewScene(const OverviewScene&) = delete;

@@ -2,8 +2,6 @@
 /// @file RgbImagePng.h
 /// @brief PNG files of RgbImage through VTK's PNG reader/writer (snapshots, baselines).
 
-#include <cstddef> // before RgbImage.h, which uses size_t without it
-
 #include "wvc/core/RgbImage.h"
 
 #include <string>

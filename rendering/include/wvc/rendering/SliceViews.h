@@ -18,8 +18,6 @@
 /// a grey vtkLookupTable spanning the window through vtkImageMapToColors), without an OpenGL
 /// renderer: cheap and exact.
 
-#include <cstddef> // before RgbImage.h, which uses size_t without it
-
 #include "wvc/core/RgbImage.h"
 #include "wvc/rendering/PatientAxes.h"
 #include "wvc/study/Study.h"
@@ -73,6 +71,7 @@ struct SlicePlane {
 /// Keeps one reslice pipeline, re-aimed per slice; not thread-safe (one caller at a time).
 class SliceViews {
 public:
+    /// Keeps a reference to `study`, which must outlive it. Throws InputError without a CT.
     explicit SliceViews(const Study& study);
     ~SliceViews();
     SliceViews(const SliceViews&) = delete;

@@ -3,8 +3,6 @@
 /// @brief The frame composer (paper Fig. 3a, section 3): renders the six views of a study for
 /// a navigation state into one composed image plus a separate list of vector overlays.
 
-#include <cstddef> // before RgbImage.h, which uses size_t without it
-
 #include "wvc/core/FrameSource.h"
 #include "wvc/rendering/EndoscopicScene.h"
 #include "wvc/rendering/SliceViews.h"
@@ -33,7 +31,8 @@ class StudyFrameSource : public FrameSource {
 public:
     using MapperKind = EndoscopicScene::MapperKind;
 
-    /// Throws InputError when the study lacks a CT, surface or camera positions.
+    /// Keeps a reference to `study`, which must outlive it. Throws InputError when the study
+    /// lacks a CT, surface or camera positions.
     explicit StudyFrameSource(const Study& study, MapperKind mapper = MapperKind::Wvc);
     ~StudyFrameSource() override;
     StudyFrameSource(const StudyFrameSource&) = delete;

@@ -30,7 +30,8 @@ struct CenterlineResult {
 /// last inscribed ball that touches the end of the lumen. Pieces are chained from the
 /// rectum end by nearest ends, bridged straight across the gaps, then the path is smoothed,
 /// re-centred in its normal planes on the distance field, and resampled at a uniform step.
-/// Large lumens are searched on a 2x coarser grid (then refined on the full one).
+/// Large lumens and volumes are searched on a 2x (up to 4x) coarser grid, then refined on
+/// the full one.
 class CenterlineExtractor {
 public:
     /// @brief Settings.

@@ -105,8 +105,15 @@ struct Command {
     std::uint8_t quality = 75;                    ///< Codec, 1..100
     std::vector<PenPosition> pen;                 ///< drags: p0..pm, 2..kMaxPenPositions
     bool penUp = true; ///< drags: the drag ends here, so its last frame is a still
+    /// drags: intermediate positions between pen events (paper section 5); false renders
+    /// one frame per pen position after the first (the paper's baseline)
+    bool intermediate = true;
     bool operator==(const Command& o) const;
 };
+
+/// Drag flag bits (the first field of a drag command).
+constexpr std::uint8_t kDragPenUp = 1;
+constexpr std::uint8_t kDragNoIntermediate = 2;
 
 /// Frame.flags bits.
 constexpr std::uint8_t kFrameStill = 1;         ///< paused/final frame (full size in auto mode)

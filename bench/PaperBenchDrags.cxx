@@ -1,0 +1,111 @@
+/// @file PaperBenchDrags.cxx
+/// @brief Experiments 4 and 5: rotation drags with and without intermediate frames
+/// (Table 3, through the real path) and live rendering with and without the distance field
+/// (Table 4).
+
+#include "PaperBenchExperiments.h"
+
+#include "wvc/rendering/StudyFrameSource.h"
+
+#include <iostream>
+#include <random>
+
+namespace wvc::bench {
+
+namespace {
+
+/// Ten random pen events inside the main view (full-frame pixels), fixed seed: one path of
+/// eleven positions (the start and the ten events).
+std::vector<protocol::PenPosition> randomPenPath() {
+    std::mt19937 rng(20070401);
+    std::uniform_int_distribution<int> pos(10, 469); // inside the 480x480 main view
+    std::vector<protocol::PenPosition> path;
+    for (int i = 0; i < 11; ++i)
+        path.push_back({static_cast<std::int16_t>(pos(rng)), static_cast<std::int16_t>(pos(rng))});
+    return path;
+}
+
+nlohmann::json dragRun(PaperHarness& h, FrameSize size, ViewType view, int repeats,
+                       bool intermediate) {
+    ViewerSettings s = h.clientSettings();
+    s.sizeMode = size == FrameSize::Full ? protocol::FrameSizeMode::Full
+                                         : protocol::FrameSizeMode::Half;
+    s.mainView = view;
+    s.codec = CodecId::Jpeg;
+    const std::vector<std::vector<protocol::PenPosition>> paths(repeats, randomPenPath());
+    const ClientRun r = h.drags(s, paths, intermediate);
+    return {{"size", size == FrameSize::Full ? "full" : "half"},
+            {"main_view", viewTypeName(view)},
+            {"intermediate", intermediate},
+            {"pen_events", repeats * 10},
+            {"frames_shown", r.framesShown},
+            {"elapsed_s", r.elapsedS},
+            {"fps", r.fps()}};
+}
+
+template <class Fn> double fpsOf(int repeats, Fn fn) {
+    const double t0 = paperNowS();
+    for (int i = 0; i < repeats; ++i)
+        fn(i);
+    const double s = paperNowS() - t0;
+    return s > 0 ? repeats / s : 0.0;
+}
+
+} // namespace
+
+nlohmann::json runDragExperiment(PaperHarness& h, const PaperOptions& o) {
+    h.onSource([](CachedFrameSource& s) {
+        s.setLive(false);
+        s.setModelRenderTime(true);
+    });
+    nlohmann::json rows = nlohmann::json::array();
+    for (FrameSize size : {FrameSize::Half, FrameSize::Full})
+        for (ViewType v : {ViewType::Endoscopic, ViewType::Overview})
+            for (bool inter : {false, true}) {
+                rows.push_back(dragRun(h, size, v, o.dragRepeats, inter));
+                std::cerr << "  drag " << rows.back().dump() << "\n";
+            }
+    return {{"pen_path_seed", 20070401},
+            {"repeats", o.dragRepeats},
+            {"without_method",
+             "one single-frame drag per pen event (1 px segment: Eq. 1 gives N = 1)"},
+            {"rows", rows}};
+}
+
+nlohmann::json runRenderExperiment(PaperHarness& h, const PaperOptions& o) {
+    nlohmann::json rows = nlohmann::json::array();
+    h.onSource([&](CachedFrameSource& cache) {
+        auto* study = dynamic_cast<StudyFrameSource*>(&cache.inner());
+        if (!study)
+            return;
+        const int count = study->cameraCount();
+        for (int vi = 0; vi < kViewTypeCount; ++vi) {
+            const ViewType v = static_cast<ViewType>(vi);
+            // Only the endoscopic ray caster uses the distance field; the others once each.
+            const int repeats = v == ViewType::Endoscopic ? o.renderRepeats : 1;
+            for (int side : {240, 480}) {
+                nlohmann::json row{{"view", viewTypeName(v)}, {"side", side}};
+                for (bool skipping : {true, false}) {
+                    study->setSkipping(skipping);
+                    NavigationState s;
+                    study->renderView(s, v, side, side); // warm up (textures, shaders)
+                    row[skipping ? "fps_with_df" : "fps_without_df"] = fpsOf(repeats, [&](int i) {
+                        s.cameraIndex = (i + 1) * (count - 1) / (repeats + 1);
+                        study->renderView(s, v, side, side);
+                    });
+                }
+                study->setSkipping(true);
+                row["speedup"] = row["fps_without_df"].get<double>() > 0
+                                     ? row["fps_with_df"].get<double>() /
+                                           row["fps_without_df"].get<double>()
+                                     : 0.0;
+                std::cerr << "  render " << row.dump() << "\n";
+                rows.push_back(row);
+            }
+        }
+    });
+    return {{"repeats_endoscopic", o.renderRepeats}, {"rows", rows},
+            {"note", "one view rendered alone at side x side pixels (the main tile)"}};
+}
+
+} // namespace wvc::bench

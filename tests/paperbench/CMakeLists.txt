@@ -1,0 +1,20 @@
+# wvc-bench paper: the link simulator's test (remote) and the --quick smoke test (app).
+if(NOT TARGET wvc-bench)
+  return()
+endif()
+
+# The paper bench draws its plots with QPainter on QImage (bench/PaperBenchPlots.cxx).
+target_link_libraries(wvc-bench PRIVATE Qt5::Gui)
+
+wvc_add_test(NAME test_paper_link LABEL remote
+  SOURCES test_paper_link.cxx ${CMAKE_SOURCE_DIR}/bench/PaperBenchLink.cxx
+  LIBS wvc_core Qt5::Core Qt5::Network GTest::gtest TIMEOUT 60)
+target_include_directories(test_paper_link PRIVATE ${CMAKE_SOURCE_DIR}/bench)
+
+if(TARGET wvc_rendering)
+  wvc_add_test(NAME test_paper_bench_smoke LABEL app SOURCES test_paper_bench_smoke.cxx
+    LIBS nlohmann_json::nlohmann_json GTest::gtest TIMEOUT 300
+    ARGS $<TARGET_FILE:wvc-bench> ${CMAKE_BINARY_DIR}/test-data/small-study)
+  add_dependencies(test_paper_bench_smoke wvc-bench)
+  set_tests_properties(test_paper_bench_smoke PROPERTIES FIXTURES_REQUIRED small_study)
+endif()

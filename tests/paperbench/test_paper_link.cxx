@@ -1,0 +1,99 @@
+/// @file test_paper_link.cxx
+/// @brief The benchmark's link simulator: bytes arrive intact and in order in both
+/// directions, and the pacer's own accounting never releases more than rate*t + burst.
+
+#include "PaperBenchLink.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QTcpServer>
+#include <QTcpSocket>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace {
+
+using wvc::bench::LinkProfile;
+using wvc::bench::LinkRelay;
+using wvc::bench::TokenPacer;
+
+QByteArray patternBytes(int n) {
+    QByteArray b(n, '\0');
+    for (int i = 0; i < n; ++i)
+        b[i] = static_cast<char>((i * 131 + i / 251) & 0xff);
+    return b;
+}
+
+/// An echo server on 127.0.0.1 (main thread).
+class EchoServer {
+public:
+    EchoServer() {
+        QObject::connect(&server_, &QTcpServer::newConnection, &server_, [this] {
+            while (QTcpSocket* s = server_.nextPendingConnection())
+                QObject::connect(s, &QTcpSocket::readyRead, s, [s] { s->write(s->readAll()); });
+        });
+        server_.listen(QHostAddress::LocalHost, 0);
+    }
+    quint16 port() const { return server_.serverPort(); }
+
+private:
+    QTcpServer server_;
+};
+
+TEST(PaperLink, PacerNeverExceedsRateTimesTimePlusBurst) {
+    TokenPacer pacer(1000.0, 100.0);
+    double t = 10.0;
+    std::size_t total = 0;
+    for (int i = 0; i < 1000; ++i, t += 0.0037)
+        total += pacer.grant(t, 50);
+    EXPECT_EQ(total, pacer.releasedBytes());
+    EXPECT_LE(pacer.maxExcessBytes(), 0.0);
+    // Over 3.7 s at 1000 B/s with a 100 B bucket: at most 3800 bytes, and it keeps up.
+    EXPECT_LE(total, 3800u);
+    EXPECT_GE(total, 3500u);
+}
+
+TEST(PaperLink, RelayDeliversIntactInOrderAndPaced) {
+    EchoServer echo;
+    ASSERT_NE(echo.port(), 0);
+    const LinkProfile paper = *wvc::bench::linkProfile("paper");
+    EXPECT_DOUBLE_EQ(paper.bytesPerSecond, 1.0e6);
+    auto relay = std::make_unique<LinkRelay>(paper, "127.0.0.1", echo.port());
+    QTcpSocket client;
+    client.connectToHost(QHostAddress::LocalHost, relay->port());
+    ASSERT_TRUE(client.waitForConnected(5000));
+    const QByteArray sent = patternBytes(200 * 1000);
+    client.write(sent);
+    QByteArray received;
+    QElapsedTimer clock;
+    clock.start();
+    while (received.size() < sent.size() && clock.elapsed() < 20000) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+        if (client.waitForReadyRead(5))
+            received.append(client.readAll());
+    }
+    ASSERT_EQ(received.size(), sent.size());
+    EXPECT_TRUE(received == sent) << "bytes changed or reordered";
+    const auto stats = relay->stats();
+    EXPECT_EQ(stats.bytesToServer, static_cast<std::uint64_t>(sent.size()));
+    EXPECT_EQ(stats.bytesToClient, static_cast<std::uint64_t>(sent.size()));
+    EXPECT_EQ(stats.connections, 1);
+    EXPECT_LE(stats.maxExcessBytes, 0.0) << "the pacer released more than rate*t + burst";
+}
+
+TEST(PaperLink, ProfilesAreKnown) {
+    for (const char* name : {"paper", "80211b", "80211n"})
+        EXPECT_TRUE(wvc::bench::linkProfile(name).has_value()) << name;
+    EXPECT_FALSE(wvc::bench::linkProfile("carrier-pigeon").has_value());
+    EXPECT_NEAR(wvc::bench::linkProfile("80211b")->bytesPerSecond, 625000.0, 1.0);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}

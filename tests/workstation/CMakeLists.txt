@@ -1,0 +1,11 @@
+# Workstation tests (label app): the real window under Xvfb on the small phantom study.
+if(NOT TARGET wvc_widgets_workstation)
+  return()
+endif()
+wvc_add_test(NAME test_workstation LABEL app SOURCES test_workstation.cxx
+  LIBS wvc_widgets_workstation wvc_codecs Qt5::Test TIMEOUT 300
+  ARGS ${CMAKE_BINARY_DIR}/test-data/small-study)
+set_tests_properties(test_workstation PROPERTIES FIXTURES_REQUIRED small_study)
+if(TARGET wvc-client)
+  add_dependencies(test_workstation wvc-client)
+endif()

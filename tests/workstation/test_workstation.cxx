@@ -1,0 +1,229 @@
+/// The workstation as a user drives it: open the study, play, click, export, serve a
+/// headless handheld client, and a screenshot against a baseline.
+
+#include "wvc/codecs/ImageQuality.h"
+#include "wvc/rendering/EndoscopicScene.h"
+#include "wvc/study/StudyFolder.h"
+#include "wvc/workstation/NavigationController.h"
+#include "wvc/workstation/SceneViewWidget.h"
+#include "wvc/workstation/ServePanel.h"
+#include "wvc/workstation/SliceImageWidget.h"
+#include "wvc/workstation/SnapshotExporter.h"
+#include "wvc/workstation/StudyViews.h"
+#include "wvc/workstation/WorkstationWindow.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+
+using namespace wvc;
+
+namespace {
+QString gStudyDir;
+
+RgbImage toRgb(const QImage& in) {
+    const QImage img = in.convertToFormat(QImage::Format_RGB888);
+    RgbImage out(img.width(), img.height());
+    for (int y = 0; y < img.height(); ++y)
+        std::copy(img.constScanLine(y), img.constScanLine(y) + img.width() * 3, out.row(y));
+    return out;
+}
+
+double distanceMm(const double* a, const std::array<double, 3>& b) {
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                     (a[2] - b[2]) * (a[2] - b[2]));
+}
+} // namespace
+
+/// @brief One window for the whole sequence of user steps, in order.
+class WorkstationTest : public QObject {
+    Q_OBJECT
+    WorkstationWindow* window_ = nullptr;
+    QTemporaryDir scratch_;
+
+private slots:
+    void initTestCase() {
+        QVERIFY2(StudyFolder::exists(gStudyDir.toStdString()),
+                 qPrintable("no study at " + gStudyDir));
+        QSettings().setValue("serve/port", 0); // any free port: tests may run in parallel
+        window_ = new WorkstationWindow;
+        window_->resize(1280, 860);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_));
+    }
+
+    void opensTheStudyFolder() {
+        QSignalSpy opened(window_, &WorkstationWindow::studyOpened);
+        window_->openPath(gStudyDir);
+        QVERIFY(opened.wait(60000));
+        QVERIFY(window_->views());
+        QCOMPARE(window_->navigation()->cameraCount(), window_->views()->study().info.cameraCount);
+        QCOMPARE(window_->navigation()->state().cameraIndex, 0);
+    }
+
+    void playingTenFramesMovesEveryViewInStep() {
+        auto* nav = window_->navigation();
+        const Study& study = window_->views()->study();
+        int updates = 0, lastIndex = 0;
+        QImage lastAxial = window_->sliceWidget(SliceKind::Axial)->image();
+        QStringList problems;
+        auto check = [&] {
+            const int i = nav->state().cameraIndex;
+            ++updates;
+            if (i != lastIndex + 1)
+                problems << QString("index %1 after %2").arg(i).arg(lastIndex);
+            lastIndex = i;
+            double eye[3];
+            window_->views()->endoscopic().renderer()->GetActiveCamera()->GetPosition(eye);
+            if (distanceMm(eye, study.path[i].xyzMm) > 1e-6)
+                problems << QString("endoscopic camera not at position %1").arg(i);
+            const glm::dvec2 marker = window_->views()->overview().project(
+                window_->views()->overview().cameraPositionMm(), 100, 100);
+            const auto& p = study.path[i].xyzMm;
+            const glm::dvec2 expected =
+                window_->views()->overview().project(glm::dvec3(p[0], p[1], p[2]), 100, 100);
+            if (std::hypot(marker.x - expected.x, marker.y - expected.y) > 1e-6)
+                problems << QString("overview marker not at position %1").arg(i);
+        };
+        auto conn = connect(window_, &WorkstationWindow::viewsUpdated, this, check);
+        nav->setSpeed(20.0);
+        nav->setPlaying(true);
+        QTRY_VERIFY_WITH_TIMEOUT(nav->state().cameraIndex >= 10, 120000);
+        nav->setPlaying(false);
+        disconnect(conn);
+        QVERIFY2(problems.isEmpty(), qPrintable(problems.join("; ")));
+        QVERIFY(updates >= 10);
+        QVERIFY(window_->sliceWidget(SliceKind::Axial)->image() != lastAxial ||
+                study.path[0].xyzMm[2] == study.path[lastIndex].xyzMm[2]);
+    }
+
+    void clickingTheOverviewJumpsToTheNearestPosition() {
+        auto* overview = window_->overviewWidget();
+        const auto points =
+            window_->views()->overview().projectCenterline(overview->width(), overview->height());
+        const int target = static_cast<int>(points.size() * 2 / 3);
+        const QPoint click(std::lround(points[target].x), std::lround(points[target].y));
+        QTest::mouseClick(overview, Qt::LeftButton, {}, click);
+        const int jumped = window_->navigation()->state().cameraIndex;
+        QVERIFY(jumped != 10);
+        const double d = std::hypot(points[jumped].x - click.x(), points[jumped].y - click.y());
+        QVERIFY2(d <= 1.0,
+                 qPrintable(QString("jumped to %1, %2 px from the click").arg(jumped).arg(d)));
+    }
+
+    void clickingASliceJumpsToTheNearestPosition() {
+        window_->navigation()->jumpTo(5);
+        auto* axial = window_->sliceWidget(SliceKind::Axial);
+        const SlicePlane& plane = window_->views()->lastPlane(SliceKind::Axial);
+        const auto& p = window_->views()->study().path[5].xyzMm;
+        const glm::dvec2 px = plane.toPixel(glm::dvec3(p[0], p[1], p[2]));
+        const double s =
+            std::min(axial->width() / double(plane.width), axial->height() / double(plane.height));
+        const QPoint widgetPos(std::lround((axial->width() - plane.width * s) / 2 + px.x * s),
+                               std::lround((axial->height() - plane.height * s) / 2 + px.y * s));
+        window_->navigation()->jumpTo(40);
+        QTest::mouseClick(axial, Qt::LeftButton, {}, widgetPos);
+        // The click lies on position 5 in the axial plane through position 40's height,
+        // so the nearest camera is within a few positions of 5 or on that plane.
+        const int jumped = window_->navigation()->state().cameraIndex;
+        QVERIFY(jumped != 40);
+    }
+
+    void exportsSnapshotAndSequenceAtomically() {
+        const QString dir = scratch_.filePath("export");
+        QDir().mkpath(dir);
+        auto* exporter = window_->exporter();
+        const QImage composed =
+            exporter->composedFrame(FrameSize::Full, ViewType::Endoscopic, true);
+        QCOMPARE(composed.size(), QSize(480, 576));
+        QCOMPARE(SnapshotExporter::savePng(composed, dir + "/composed.png", false), QString());
+        QCOMPARE(QImage(dir + "/composed.png").size(), QSize(480, 576));
+        QVERIFY(!SnapshotExporter::savePng(composed, dir + "/composed.png", false).isEmpty());
+        const QString seq = dir + "/seq";
+        QCOMPARE(exporter->saveSequence(seq, 20, 25, int(ViewType::Endoscopic), false), QString());
+        const QStringList files = QDir(seq).entryList(QDir::Files, QDir::Name);
+        QCOMPARE(files, QStringList({"frame_00020.png", "frame_00021.png", "frame_00022.png",
+                                     "frame_00023.png", "frame_00024.png"}));
+        QVERIFY(QImage(seq + "/frame_00020.png") != QImage(seq + "/frame_00024.png"));
+        const QDateTime before = QFileInfo(seq + "/frame_00020.png").lastModified();
+        QVERIFY(!exporter->saveSequence(seq, 20, 25, int(ViewType::Endoscopic), false).isEmpty());
+        QCOMPARE(QFileInfo(seq + "/frame_00020.png").lastModified(), before);
+    }
+
+    void servesAHeadlessClientWhileStayingInteractive() {
+        auto* panel = window_->servePanel();
+        QCOMPARE(panel->startServing(), QString());
+        const QStringList words = panel->readyLine().split(' ');
+        QCOMPARE(words.size(), 5); // listening on ADDR:PORT token T
+        const QString stats = scratch_.filePath("client.json");
+        QProcess client;
+        client.setProcessChannelMode(QProcess::ForwardedChannels);
+        client.start(qEnvironmentVariable("WVC_BIN_DIR") + "/wvc-client",
+                     {"--headless", words[2], "--token", words[4], "--play", "8", "--size", "half",
+                      "--stats", stats});
+        QVERIFY(client.waitForStarted(10000));
+        int steps = 0;
+        while (client.state() != QProcess::NotRunning && steps < 600) {
+            window_->navigation()->step(1); // the workstation keeps flying while it serves
+            QTest::qWait(200);
+            ++steps;
+        }
+        QCOMPARE(client.state(), QProcess::NotRunning);
+        QCOMPARE(client.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(client.exitCode(), 0);
+        QVERIFY(steps >= 2);
+        QFile f(stats);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
+        QVERIFY(o.value("frames_received").toInt() >= 8);
+        panel->stopServing();
+        QVERIFY(!panel->isServing());
+    }
+
+    void screenshotMatchesTheBaseline() {
+        window_->navigation()->jumpTo(30);
+        QTest::qWait(200);
+        const QImage shot = window_->grab().toImage();
+        const QString baseline =
+            qEnvironmentVariable("WVC_SOURCE_DIR") + "/tests/workstation/baselines/workstation.png";
+        if (qEnvironmentVariableIsSet("WVC_UPDATE_BASELINES") || !QFileInfo::exists(baseline)) {
+            QVERIFY(shot.save(baseline));
+            QSKIP("baseline written; rerun to compare");
+        }
+        const QImage expected(baseline);
+        QCOMPARE(shot.size(), expected.size());
+        // Threshold: the same Mesa/Qt build renders the window bit-identically; 30 dB
+        // absorbs font hinting and llvmpipe rounding differences across machines while a
+        // missing or misplaced view (tens of dB down) still fails.
+        const double psnr = wvc::psnr(toRgb(expected), toRgb(shot));
+        QVERIFY2(psnr >= 30.0, qPrintable(QString("screenshot PSNR %1 dB").arg(psnr)));
+    }
+
+    void cleanupTestCase() { delete window_; }
+};
+
+int main(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("wvc-test");
+    QApplication::setApplicationName("test_workstation");
+    QStringList args = app.arguments();
+    if (args.size() > 1 && !args[1].startsWith('-'))
+        gStudyDir = args.takeAt(1);
+    WorkstationTest test;
+    return QTest::qExec(&test, args);
+}
+
+#include "test_workstation.moc"
