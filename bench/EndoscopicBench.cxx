@@ -117,7 +117,7 @@ std::unique_ptr<wvc::EndoscopicScene> makeScene(const wvc::Study& study, Config 
         cpu->AutoAdjustSampleDistancesOff();
         cpu->LockSampleDistanceToInputSpacingOff();
         const double* s = study.ct->GetSpacing();
-        cpu->SetSampleDistance(0.25 * std::min({s[0], s[1], s[2]}));
+        cpu->SetSampleDistance(0.5 * std::min({s[0], s[1], s[2]})); // as EndoscopicScene
         cpu->SetImageSampleDistance(1.0);
         scene->volume()->SetMapper(cpu);
     }

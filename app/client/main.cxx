@@ -2,6 +2,7 @@
 /// @brief `wvc-client`: the handheld viewer. `--headless ADDR:PORT ...` runs the scripted
 /// client; the GUI mode (handheld widgets) is added by its own issue in runGui().
 
+#include "HandheldApp.h"
 #include "HeadlessClient.h"
 #include "HeadlessOptions.h"
 
@@ -31,11 +32,7 @@ int runHeadless(int argc, char** argv) {
     return app.exec();
 }
 
-int runGui(int, char**) {
-    std::cerr << "wvc-client: the GUI mode is not built yet; use --headless ADDR:PORT\n"
-              << wvc::headlessUsage();
-    return 2;
-}
+int runGui(int argc, char** argv) { return wvc::runHandheldApp(argc, argv); }
 
 } // namespace
 

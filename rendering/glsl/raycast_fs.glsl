@@ -19,6 +19,7 @@ uniform mat4 u_ndcToWorld;       // inverse of the camera's world -> NDC matrix
 uniform mat4 u_worldToNdc;       // the camera's world -> NDC matrix
 uniform mat4 u_worldToIndex;     // world (mm) -> voxel index space of the volume
 uniform mat3 u_indexGradToWorld; // index-space gradient -> world gradient
+uniform mat3 u_indexToWorld;     // index-space offset -> world offset (mm)
 uniform vec3 u_dims;             // voxels per axis
 uniform float u_step;            // sample distance, world mm
 uniform int u_skipping;          // 1: use the distance field
@@ -49,10 +50,13 @@ vec4 classify(float hu)
   return texture(u_tf, (f * (u_tfSize - 1.0) + 0.5) / u_tfSize);
 }
 
+// A lower bound of the distance (mm) from `index` to the nearest non-lumen voxel centre: the
+// distance stored at the nearest voxel (floored) less how far `index` lies from that voxel.
 float wallDistanceMm(vec3 index)
 {
-  ivec3 v = ivec3(clamp(floor(index + 0.5), vec3(0.0), u_dims - 1.0));
-  return texelFetch(u_distance, v, 0).r * 255.0 * u_skipUnit;
+  vec3 v = clamp(floor(index + 0.5), vec3(0.0), u_dims - 1.0);
+  float stored = texelFetch(u_distance, ivec3(v), 0).r * 255.0 * u_skipUnit;
+  return stored - length(u_indexToWorld * (index - v));
 }
 
 vec3 shade(vec3 index, vec3 color, vec3 rayDir)
@@ -80,6 +84,94 @@ vec2 clipToBox(vec3 o, vec3 d)
   return vec2(max(max(tMin.x, tMin.y), tMin.z), min(min(tMax.x, tMax.y), tMax.z));
 }
 
+// The ray being cast: index-space origin and direction (per mm), its span, the sample index
+// k (samples lie at t = tEnter + k * u_step) and the iterations left.
+vec3 g_o;
+vec3 g_d;
+float g_tEnter;
+float g_tExit;
+int g_k;
+int g_budget;
+
+float sampleT()
+{
+  return g_tEnter + float(g_k) * u_step;
+}
+
+// Jump phase: distance-field reads only, while the wall is far enough.
+void jumpWhileFar()
+{
+  for (; g_budget > 0; --g_budget)
+  {
+    float t = sampleT();
+    if (t > g_tExit)
+      return;
+    float jump = wallDistanceMm(g_o + t * g_d) - u_skipMargin;
+    if (jump < u_step)
+      return;
+    g_k += int(jump / u_step);
+  }
+}
+
+// Fine phase: one CT sample per step until one can be visible (returns 1); every few steps a
+// look at the distance field returns 2 when the wall is far again; 0 at the end of the ray.
+int fineSearch()
+{
+  for (int n = 1; g_budget > 0; --g_budget, ++n)
+  {
+    float t = sampleT();
+    if (t > g_tExit)
+      return 0;
+    vec3 p = g_o + t * g_d;
+    if (sampleHu(p) > u_firstVisibleHu)
+      return 1;
+    g_k += 1;
+    if (u_skipping != 0 && n % SKIP_RECHECK_STEPS == 0 &&
+        wallDistanceMm(p + u_step * g_d) - u_skipMargin >= u_step)
+      return 2;
+  }
+  return 0;
+}
+
+// Advances g_k to the next sample that can be visible; false at the end of the ray.
+bool findVisibleSample()
+{
+  while (g_budget > 0)
+  {
+    if (u_skipping != 0)
+      jumpWhileFar();
+    int result = fineSearch();
+    if (result != 2)
+      return result == 1;
+  }
+  return false;
+}
+
+// Composites the run of visible samples from g_k on, front to back; stops at the first
+// transparent sample, at opacity 0.99 or at the end of the ray.
+void compositeRun(inout vec4 acc, inout float hitT, vec3 rayDir)
+{
+  for (; g_budget > 0; --g_budget)
+  {
+    float t = sampleT();
+    if (t > g_tExit)
+      return;
+    vec3 p = g_o + t * g_d;
+    vec4 c = classify(sampleHu(p));
+    if (c.a <= 0.0)
+      return;
+    float a = 1.0 - pow(1.0 - min(c.a, 0.9999), u_step / u_opacityUnit);
+    vec3 rgb = shade(p, c.rgb, rayDir);
+    acc.rgb += (1.0 - acc.a) * a * rgb;
+    acc.a += (1.0 - acc.a) * a;
+    if (hitT < 0.0 && acc.a >= 0.5)
+      hitT = t;
+    g_k += 1;
+    if (acc.a >= 0.99)
+      return;
+  }
+}
+
 void main()
 {
   vec4 pNear = u_ndcToWorld * vec4(ndcXY, -1.0, 1.0);
@@ -89,89 +181,25 @@ void main()
   vec3 rayDir = pFar.xyz - pNear.xyz;
   float tFar = length(rayDir);
   rayDir /= tFar;
-  vec3 o = (u_worldToIndex * vec4(pNear.xyz, 1.0)).xyz;
-  vec3 d = (u_worldToIndex * vec4(rayDir, 0.0)).xyz; // voxels per mm along the ray
-  vec2 span = clipToBox(o, d);
-  float tEnter = max(span.x, 0.0);
-  float tExit = min(span.y, tFar);
-  if (tEnter > tExit)
+  g_o = (u_worldToIndex * vec4(pNear.xyz, 1.0)).xyz;
+  g_d = (u_worldToIndex * vec4(rayDir, 0.0)).xyz; // voxels per mm along the ray
+  vec2 span = clipToBox(g_o, g_d);
+  g_tEnter = max(span.x, 0.0);
+  g_tExit = min(span.y, tFar);
+  if (g_tEnter > g_tExit)
     discard;
 
-  // Two phases per stretch of the ray, so that neighbouring rays (which the GPU or llvmpipe
-  // runs in lockstep) do not pay for each other's shading: search for the first sample that
-  // can be visible (jumping by the distance field where allowed), then composite the visible
-  // run, back to searching at the next transparent sample.
+  // Search and composite are separate loops, so that neighbouring rays (which the GPU or
+  // llvmpipe runs in lockstep) do not pay for each other's shading.
   vec4 acc = vec4(0.0);
   float hitT = -1.0;
-  int k = 0;
-  int budget = u_maxIterations;
-  while (budget > 0 && acc.a < 0.99)
+  g_k = 0;
+  g_budget = u_maxIterations;
+  while (g_budget > 0 && acc.a < 0.99 && sampleT() <= g_tExit)
   {
-    bool found = false;
-    while (budget > 0)
-    {
-      // Jump phase: distance-field reads only, while the wall is far enough.
-      if (u_skipping != 0)
-      {
-        for (; budget > 0; --budget)
-        {
-          float t = tEnter + float(k) * u_step;
-          if (t > tExit)
-            break;
-          float jump = wallDistanceMm(o + t * d) - u_skipMargin;
-          if (jump < u_step)
-            break;
-          k += int(jump / u_step);
-        }
-      }
-      // Fine phase: one CT sample per step until one can be visible; every few steps a look
-      // at the distance field sends the ray back to jumping when the wall is far again.
-      bool jumpAgain = false;
-      for (int n = 1; budget > 0; --budget, ++n)
-      {
-        float t = tEnter + float(k) * u_step;
-        if (t > tExit)
-          break;
-        vec3 p = o + t * d;
-        if (sampleHu(p) > u_firstVisibleHu)
-        {
-          found = true;
-          break;
-        }
-        k += 1;
-        if (u_skipping != 0 && n % SKIP_RECHECK_STEPS == 0 &&
-            wallDistanceMm(p + u_step * d) - u_skipMargin >= u_step)
-        {
-          jumpAgain = true;
-          break;
-        }
-      }
-      if (!jumpAgain)
-        break;
-    }
-    if (!found)
+    if (!findVisibleSample())
       break;
-    for (; budget > 0; --budget)
-    {
-      float t = tEnter + float(k) * u_step;
-      if (t > tExit)
-        break;
-      vec3 p = o + t * d;
-      vec4 c = classify(sampleHu(p));
-      if (c.a <= 0.0)
-        break;
-      float a = 1.0 - pow(1.0 - min(c.a, 0.9999), u_step / u_opacityUnit);
-      vec3 rgb = shade(p, c.rgb, rayDir);
-      acc.rgb += (1.0 - acc.a) * a * rgb;
-      acc.a += (1.0 - acc.a) * a;
-      if (hitT < 0.0 && acc.a >= 0.5)
-        hitT = t;
-      k += 1;
-      if (acc.a >= 0.99)
-        break;
-    }
-    if (tEnter + float(k) * u_step > tExit)
-      break;
+    compositeRun(acc, hitT, rayDir);
   }
   if (acc.a <= 0.0)
     discard;

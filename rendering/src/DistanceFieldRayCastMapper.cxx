@@ -125,6 +125,8 @@ void DistanceFieldRayCastMapper::setUniforms(vtkRenderer* renderer, vtkVolume* v
     p->SetUniformMatrix4x4("u_worldToIndex", glm::value_ptr(m));
     glm::mat3 m3 = glm::mat3(g.indexGradientToWorld);
     p->SetUniformMatrix3x3("u_indexGradToWorld", glm::value_ptr(m3));
+    m3 = glm::mat3(g.indexToWorld);
+    p->SetUniformMatrix3x3("u_indexToWorld", glm::value_ptr(m3));
     const float dims[3] = {float(g.dims.x), float(g.dims.y), float(g.dims.z)};
     p->SetUniform3f("u_dims", dims);
     p->SetUniformf("u_step", float(g.stepMm));

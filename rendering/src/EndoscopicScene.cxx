@@ -23,7 +23,7 @@ namespace wvc {
 
 namespace {
 
-constexpr double kStepFraction = 0.25; ///< sample distance / smallest voxel edge, both mappers
+constexpr double kStepFraction = 0.5; ///< sample distance / smallest voxel edge, both mappers
 
 std::vector<CenterlinePoint> checkedPath(const Study& study) {
     if (!study.ct)

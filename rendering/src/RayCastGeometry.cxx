@@ -47,6 +47,7 @@ RayCastGeometry RayCastGeometry::compute(vtkCamera* camera, double aspect, vtkMa
     const glm::dmat4 indexToWorld = toGlm(propMatrix) * indexToModel;
     g.worldToIndex = glm::inverse(indexToWorld);
     g.indexGradientToWorld = glm::transpose(glm::dmat3(g.worldToIndex));
+    g.indexToWorld = glm::dmat3(indexToWorld);
 
     double edges[3], diagonalSq = 0.0;
     for (int a = 0; a < 3; ++a) {
@@ -55,14 +56,15 @@ RayCastGeometry RayCastGeometry::compute(vtkCamera* camera, double aspect, vtkMa
     }
     g.minSpacingMm = std::max(1e-6, std::min({edges[0], edges[1], edges[2]}));
     g.stepMm = std::max(1e-6, stepFraction) * g.minSpacingMm;
-    // A jump from a sample p, read at p's nearest voxel v (|p - v| <= half a voxel diagonal h),
-    // keeps every skipped sample at least h away from every non-lumen voxel centre when it
-    // stops one full voxel diagonal (2h) short of the distance v reports. Such a sample never
-    // lies in a wall or fold voxel, and the trilinear weight of wall voxels on it stays below
-    // about 0.3 (at most 0.134 for one voxel; 0.29 for a flat wall face), so between air
-    // (-1000 HU) and soft tissue it interpolates to below -690 HU: transparent for any transfer
-    // function that is transparent below -600 HU (ColonTransferFunction).
-    g.skipMarginMm = std::sqrt(diagonalSq) + 1e-3 * g.minSpacingMm;
+    // The shader's wall distance at a sample p is the distance stored at p's nearest voxel v
+    // less |p - v|, a lower bound of p's distance to every non-lumen voxel centre. A jump
+    // stops half a voxel diagonal (h) short of it, so every skipped sample stays at least h
+    // from every non-lumen voxel centre: it never lies in a wall or fold voxel, and the
+    // trilinear weight of wall voxels on it stays below about 0.3 (at most 0.134 for one
+    // voxel, 0.29 for a flat wall face), so between air (-1000 HU) and soft tissue it
+    // interpolates to below -690 HU: transparent for a transfer function that is transparent
+    // below -600 HU (ColonTransferFunction).
+    g.skipMarginMm = 0.5 * std::sqrt(diagonalSq) + 1e-3 * g.minSpacingMm;
     double boxDiagonalSq = 0.0;
     for (int a = 0; a < 3; ++a)
         boxDiagonalSq += std::pow((dims[a] - 1) * edges[a], 2.0);

@@ -19,6 +19,7 @@ struct RayCastGeometry {
     glm::dmat4 ndcToWorld{1.0};
     glm::dmat4 worldToIndex{1.0};
     glm::dmat3 indexGradientToWorld{1.0};
+    glm::dmat3 indexToWorld{1.0}; ///< linear part: index-space offsets -> world mm
     glm::dvec3 dims{1.0};
     double minSpacingMm = 1.0; ///< smallest voxel edge in world mm (the distance-field unit)
     double stepMm = 0.5;

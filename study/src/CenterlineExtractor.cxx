@@ -142,14 +142,23 @@ Line piecePath(const CenterlineGraph& graph, const CenterlineGeometry& geometry,
     return line;
 }
 
-/// The centred path of every piece large enough to matter; notes the ignored ones.
+/// Whether a piece's path is shorter than the piece is wide: a round pocket, not colon.
+bool isBlob(const Line& path, const CenterlineGeometry& geometry) {
+    double widest = 0;
+    for (const CenterlineVec& p : path)
+        widest = std::max(widest, geometry.distanceAt(p));
+    return CenterlineGeometry::length(path) < widest;
+}
+
+/// The centred path of every piece large enough to matter (the largest always, the others
+/// when they are tube-like); notes the ignored ones.
 std::vector<Line> piecePaths(const CenterlineGraph& graph, const CenterlineGeometry& geometry,
                              int factor, const Progress& progress,
                              std::vector<std::string>& notes) {
     const std::vector<std::vector<int>> components = graph.components(progress);
     progress("centerline", 0.2);
     std::vector<Line> pieces;
-    size_t ignoredNodes = 0, ignoredPieces = 0;
+    size_t ignoredNodes = 0, ignoredPieces = 0, blobs = 0;
     const size_t minNodes =
         std::max<size_t>(kMinPieceNodes, size_t(kMinPieceFraction * components.front().size()));
     for (const auto& nodes : components) {
@@ -158,13 +167,21 @@ std::vector<Line> piecePaths(const CenterlineGraph& graph, const CenterlineGeome
             ignoredNodes += nodes.size();
             continue;
         }
-        pieces.push_back(piecePath(graph, geometry, nodes, progress));
+        Line path = piecePath(graph, geometry, nodes, progress);
+        if (!pieces.empty() && isBlob(path, geometry)) {
+            ++blobs;
+        } else {
+            pieces.push_back(std::move(path));
+        }
         progress("centerline", 0.2 + 0.6 * double(pieces.size()) / double(components.size()));
     }
     if (ignoredPieces)
         notes.push_back("ignored " + std::to_string(ignoredPieces) + " small lumen pieces (" +
                         std::to_string(ignoredNodes * size_t(factor * factor * factor)) +
                         " voxels or fewer)");
+    if (blobs)
+        notes.push_back("ignored " + std::to_string(blobs) +
+                        " round lumen pieces (gas pockets, not tube)");
     return pieces;
 }
 

@@ -235,14 +235,14 @@ void Segmentation::selectGas() {
         throw NoColonError("no colon found: no gas inside the body");
     step(0.4);
     const std::vector<char> keep = classifyGas(comps);
-    long long kept = 0;
+    long long largest = 0;
     for (std::size_t c = 0; c < keep.size(); ++c)
-        kept += keep[c] ? comps.components()[c].voxels : 0;
-    if (!stats_.componentsKept || voxelsToMl(kept) < o_.minColonMl)
-        throw NoColonError("no colon found: the gas inside the body (" +
-                           formatMl(voxelsToMl(kept)) + " colon-like, " +
+        largest = std::max(largest, keep[c] ? comps.components()[c].voxels : 0LL);
+    if (!stats_.componentsKept || voxelsToMl(double(largest)) < o_.minColonMl)
+        throw NoColonError("no colon found: the largest gas region inside the body (" +
+                           formatMl(voxelsToMl(double(largest))) + ", " +
                            std::to_string(stats_.lungComponents) +
-                           " lung region(s)) is less than " + formatMl(o_.minColonMl));
+                           " lung region(s) left out) is smaller than " + formatMl(o_.minColonMl));
     comps.paint(flags_, keep, kLumen);
     keptLo_ = {g_.nx, g_.ny, g_.nz};
     keptHi_ = {-1, -1, -1};

@@ -211,6 +211,19 @@ TEST(Centerline, IgnoresASidePocket) {
     EXPECT_EQ(r.segments, 1);
 }
 
+TEST(Centerline, LeavesOutARoundGasPocketApartFromTheColon) {
+    Phantom ph({60, 50, 70}, {1.0, 1.0, 1.0});
+    ph.tube(straight, 0, 55, 5.0);
+    ph.ball({48, 25, 30}, 7.0); // a separate small-bowel gas pocket, 10 mm from the wall
+    const auto r = ph.extract();
+    EXPECT_EQ(r.segments, 1);
+    const bool noted = std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+        return n.find("round lumen pieces") != std::string::npos;
+    });
+    EXPECT_TRUE(noted);
+    EXPECT_LT(axisError(ph, r, straight, 0, 55).max, 1.0);
+}
+
 TEST(Centerline, RefusesAnEmptyOrTinyLumen) {
     Phantom ph({20, 20, 20}, {1.0, 1.0, 1.0});
     EXPECT_THROW(ph.extract(), wvc::NoColonError);

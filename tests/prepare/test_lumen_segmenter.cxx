@@ -20,6 +20,8 @@ using wvc::test::SyntheticCt;
 namespace {
 
 const std::array<double, 9> kAxial = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+/// 2 mm voxels: the tube holds about 20 mL of gas, a colon-sized amount for the rules.
+constexpr double kSpacing = 2.0;
 
 /// Colon stand-in: a straight tube along k, radius 6 voxels, centre (24, 32), k in [k0, k1].
 bool inTube(int i, int j, int k, int k0 = 4, int k1 = 43) {
@@ -56,7 +58,7 @@ Overlap overlap(vtkImageData* mask, const SyntheticCt& ct,
 }
 
 SyntheticCt colonWithPocketAndFluid() {
-    SyntheticCt ct(64, 64, 48, 1.5);
+    SyntheticCt ct(64, 64, 48, kSpacing);
     ct.paint([](int i, int j, int k) { return inTube(i, j, k); }, -1000);
     ct.paint(inPocket, -1000);
     ct.paint(inFluid, 500);
@@ -103,7 +105,7 @@ TEST(LumenSegmenter, CleansTaggedFluidAndTheAirFluidRim) {
 }
 
 TEST(LumenSegmenter, ColonReachingTheFirstAndLastSliceIsNotOutsideAir) {
-    SyntheticCt ct(64, 64, 48, 1.5);
+    SyntheticCt ct(64, 64, 48, kSpacing);
     ct.paint([](int i, int j, int k) { return inTube(i, j, k, 0, 47); }, -1000);
     ct.blur();
     const auto result = wvc::LumenSegmenter::segment(ct.image(), kAxial);
@@ -112,7 +114,7 @@ TEST(LumenSegmenter, ColonReachingTheFirstAndLastSliceIsNotOutsideAir) {
 }
 
 TEST(LumenSegmenter, DropsLungDensityRegions) {
-    SyntheticCt ct(64, 64, 48, 1.5);
+    SyntheticCt ct(64, 64, 48, kSpacing);
     ct.paint([](int i, int j, int k) { return inTube(i, j, k, 4, 30); }, -1000);
     // A lung base: lung-density block at the top, away from the tube, bigger than the colon.
     ct.paint(
@@ -160,11 +162,12 @@ TEST(SurfaceExtractor, ClosedMeshAroundTheLumenInWorldCoordinates) {
     ASSERT_NE(mesh->GetPointData()->GetNormals(), nullptr);
     double b[6];
     mesh->GetBounds(b);
-    // Tube: centre (24, 32) voxels, radius 6 voxels of 1.5 mm, origin (-48, -48, 0).
-    EXPECT_NEAR(0.5 * (b[0] + b[1]), -48.0 + 24 * 1.5, 1.5);
-    EXPECT_NEAR(0.5 * (b[2] + b[3]), -48.0 + 32 * 1.5, 1.5);
-    EXPECT_NEAR(b[1] - b[0], 2 * 6 * 1.5, 3.0);
-    EXPECT_NEAR(b[5] - b[4], (43 - 4) * 1.5, 3.0);
+    // Tube: centre (24, 32) voxels, radius 6 voxels, origin (-32, -32, 0) voxels.
+    const double h = kSpacing;
+    EXPECT_NEAR(0.5 * (b[0] + b[1]), (24 - 32) * h, h);
+    EXPECT_NEAR(0.5 * (b[2] + b[3]), (32 - 32) * h, h);
+    EXPECT_NEAR(b[1] - b[0], 2 * 6 * h, 2 * h);
+    EXPECT_NEAR(b[5] - b[4], (43 - 4) * h, 2 * h);
 }
 
 TEST(SurfaceExtractor, EmptyMaskGivesEmptyMesh) {

@@ -25,11 +25,11 @@ namespace {
 
 /// A straight gas tube in a body: something the whole pipeline can prepare.
 wvc::LoadedVolume tubeScan() {
-    SyntheticCt ct(48, 48, 40, 1.5);
+    SyntheticCt ct(48, 48, 40, 2.0); // 2 mm voxels: about 15 mL of gas
     ct.paint(
         [](int i, int j, int k) {
             const double di = i - 24.0, dj = j - 22.0;
-            return k >= 4 && k <= 35 && di * di + dj * dj <= 25.0;
+            return k >= 4 && k <= 35 && di * di + dj * dj <= 36.0;
         },
         -1000);
     ct.blur();

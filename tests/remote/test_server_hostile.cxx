@@ -173,3 +173,57 @@ TEST(ServerHostile, StalledClientDoesNotSlowAnother) {
     EXPECT_GT(stalledFrames, 0);
     EXPECT_EQ(server.clientCount(), 2);
 }
+
+TEST(ServerHostile, ConnectionFloodIsBounded) {
+    ServerLimits limits = ServerFixture::testLimits();
+    limits.maxPendingConnections = 4;
+    ServerFixture server(60, limits);
+    TestClient good;
+    good.connect(server.port(), server.token());
+    std::vector<std::unique_ptr<RawChannel>> idle;
+    for (int i = 0; i < 4; ++i) {
+        idle.push_back(std::make_unique<RawChannel>());
+        ASSERT_TRUE(idle.back()->connectTo(server.port()));
+    }
+    RawChannel extra;
+    ASSERT_TRUE(extra.connectTo(server.port()));
+    std::optional<Message> last;
+    EXPECT_TRUE(extra.waitClosed(1000, &last)); // at once, well before the handshake timeout
+    ASSERT_TRUE(last && std::holds_alternative<Refusal>(*last));
+    EXPECT_EQ(std::get<Refusal>(*last).reason, RefusalReason::ServerFull);
+    expectStillServed(good);
+}
+
+TEST(ServerHostile, ClientThatSendsButNeverReadsIsCut) {
+    ServerLimits limits = ServerFixture::testLimits();
+    limits.sendQueueBytes = 1 << 20;
+    limits.maxPendingFrames = 20;
+    limits.maxQueuedCommands = 50; // so at most 70 results may wait
+    ServerFixture server(400, limits);
+    TestClient good, greedy;
+    good.connect(server.port(), server.token());
+    greedy.connect(server.port(), server.token(), 0, FrameSizeMode::Full);
+    greedy.rendering.socket().setReadBufferSize(1); // never reads its frames
+    for (int i = 0; i < 4; ++i)
+        greedy.send(play(5));
+    // Small batches, so the command queue itself never fills: the results do.
+    for (int i = 0; i < 100 && greedy.command.socket().state() == QAbstractSocket::ConnectedState;
+         ++i) {
+        Command codec = simple(CommandKind::Codec);
+        codec.codec = 1;
+        codec.quality = 50;
+        greedy.send(codec);
+        if (i % 10 == 9)
+            QThread::msleep(30);
+    }
+    std::optional<Message> last;
+    EXPECT_TRUE(greedy.command.waitClosed(5000, &last));
+    // The Refusal may be lost: data the client still sends after the close makes the server's
+    // TCP stack reset the connection. The server's log says why it closed.
+    if (last && std::holds_alternative<Refusal>(*last)) {
+        EXPECT_EQ(std::get<Refusal>(*last).reason, RefusalReason::Flood);
+    }
+    EXPECT_TRUE(server.logged("results waiting for a client that does not read"));
+    expectStillServed(good);
+    EXPECT_EQ(server.clientCount(), 1);
+}

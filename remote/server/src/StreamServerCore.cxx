@@ -89,6 +89,13 @@ void StreamServerCore::log(const std::string& line) const {
     config_.log(line);
 }
 
+int StreamServerCore::pendingConnections() const {
+    int count = 0;
+    for (const Connection* c : connections_)
+        count += c->role() == Connection::Role::Pending ? 1 : 0;
+    return count;
+}
+
 void StreamServerCore::acceptPending() {
     while (QTcpSocket* socket = listener_->nextPendingConnection()) {
         auto* connection = new Connection(socket, config_.limits, *this, config_.log);
@@ -96,6 +103,8 @@ void StreamServerCore::acceptPending() {
         connections_.insert(connection);
         if (stopping_)
             connection->refuse(RefusalReason::ShuttingDown, "server shutting down");
+        else if (pendingConnections() > config_.limits.maxPendingConnections)
+            connection->refuse(RefusalReason::ServerFull, "too many connections in handshake");
     }
 }
 

@@ -44,6 +44,7 @@ private:
         Connection* command = nullptr;
     };
     void acceptPending();
+    int pendingConnections() const;
     void handleHello(Connection& c, const protocol::Hello& hello);
     void handleCommandHello(Connection& c, const protocol::CommandHello& hello);
     void handleCommand(Connection& c, protocol::Command&& command);

@@ -19,6 +19,14 @@ template <class A, class B> bool sameBytes(const A& a, const B& b) {
     return diff == 0;
 }
 
+/// Client-chosen text made safe for a one-line log: printable ASCII only, at most 64 bytes.
+std::string printable(const std::string& text) {
+    std::string out;
+    for (char ch : text.substr(0, 64))
+        out += (ch >= 0x20 && ch < 0x7f) ? ch : '?';
+    return out;
+}
+
 protocol::Secret newSecret() {
     protocol::Secret secret{};
     for (std::uint8_t& b : secret)
@@ -66,7 +74,7 @@ void StreamServerCore::handleHello(Connection& c, const protocol::Hello& hello) 
     scheduler_->add(session);
     log("client " + std::to_string(id) + " connected from " + c.peer() + " (" +
         protocol::codecWireName(hello.codec) + ", " + protocol::frameSizeModeName(hello.sizeMode) +
-        ", name '" + hello.clientName + "')");
+        ", name '" + printable(hello.clientName) + "')");
     expectCommandChannel(id);
 }
 

@@ -25,12 +25,12 @@ class RayCastTextures;
 /// Rays start at the camera's near plane and are clipped to the volume box (prop matrix,
 /// origin and spacing honoured). Where the distance field (SetDistanceField: VTK_UNSIGNED_CHAR
 /// on the CT's grid, voxels to the wall in units of the smallest spacing, rounded down) says
-/// the wall is far, a ray jumps ahead by a whole number of steps that stays one voxel diagonal
-/// short of the wall, so it never jumps through a wall or fold and every skipped sample is
-/// transparent where the lumen holds air (see RayCastGeometry.cxx). Elsewhere it
-/// samples, classifies, shades (central differences, headlight Phong with the property's
-/// ambient/diffuse/specular) and composites front to back until opacity 0.99. The depth of the
-/// first opaque sample (accumulated opacity >= 0.5) is written to the depth buffer (paper
+/// the wall is far, a ray jumps ahead by a whole number of steps that keeps every skipped
+/// sample half a voxel diagonal away from the wall voxels, so it never jumps through a wall or fold
+/// and every skipped sample is transparent where the lumen holds air (see RayCastGeometry.cxx).
+/// Elsewhere it samples, classifies, shades (central differences, headlight Phong with the
+/// property's ambient/diffuse/specular) and composites front to back until opacity 0.99. The depth
+/// of the first opaque sample (accumulated opacity >= 0.5) is written to the depth buffer (paper
 /// Eq. 3), so opaque geometry in the same renderer is hidden behind the colon wall.
 /// Composite blending only; the property's first component only.
 class DistanceFieldRayCastMapper : public vtkVolumeMapper {

@@ -61,7 +61,7 @@ public:
         double keepFraction = 0.25;      ///< of the largest region: kept whatever its shape
         double elongatedFraction = 0.01; ///< of the largest region: kept when tube-like
         double minElongation = 2.5;      ///< bounding-box diagonal / equivalent diameter
-        double minColonMl = 5.0;         ///< less kept gas than this: no colon
+        double minColonMl = 10.0;        ///< largest kept region smaller: no colon
         double fluidHu = 200.0;          ///< tagged fluid threshold (smoothed HU)
         double minFluidContact = 0.01;   ///< fraction of a fluid region touching the gas band
         double minFluidMl = 0.1;         ///< smaller bright specks (calcium, vessels) stay out
@@ -72,8 +72,9 @@ public:
 
     /// Segments `ct` (VTK_SHORT HU; other scalar types are converted). axesLps: unit vectors
     /// of the i, j, k axes in LPS (StudyInfo::axesLps). Reports stage "segment" fractions.
-    /// Throws NoColonError when no colon-like gas is found, InputError on an unusable volume,
-    /// CancelledError when cancelled.
+    /// Throws NoColonError when the largest colon-like gas region is under minColonMl (an
+    /// insufflated colon holds litres of gas; a head CT's sinuses a few mL), InputError on an
+    /// unusable volume, CancelledError when cancelled.
     static LumenSegmentation segment(vtkImageData* ct, const std::array<double, 9>& axesLps,
                                      const Options& options, const Progress& progress = {});
     static LumenSegmentation segment(vtkImageData* ct, const std::array<double, 9>& axesLps,

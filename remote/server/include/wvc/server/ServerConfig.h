@@ -23,6 +23,7 @@ struct ServerLimits {
     int handshakeTimeoutMs = 5000;         ///< hello, and the command channel after Welcome
     int idleTimeoutMs = 120000;            ///< a connection silent this long is closed
     int maxClients = 64;                   ///< sessions at once
+    int maxPendingConnections = 128;       ///< connections that have not finished their hello
     int maxQueuedCommands = 256;           ///< commands waiting for the command thread, per client
     int maxMessagesPerSecond = 1000;       ///< per connection
     std::int64_t sendQueueBytes = 8 << 20; ///< unsent bytes above which rendering pauses
