@@ -9,4 +9,6 @@ foreach(lib wvc_study wvc_phantom wvc_rendering wvc_codecs wvc_protocol wvc_clie
     target_link_libraries(wvc-bench PRIVATE ${lib})
   endif()
 endforeach()
-target_link_libraries(wvc-bench PRIVATE wvc_core nlohmann_json::nlohmann_json Threads::Threads)
+# Qt Gui draws the paper benchmark's plots (offscreen QGuiApplication).
+target_link_libraries(wvc-bench PRIVATE wvc_core nlohmann_json::nlohmann_json Threads::Threads
+  Qt5::Gui)

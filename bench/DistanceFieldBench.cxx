@@ -147,8 +147,9 @@ int runDistanceBench(int argc, char** argv) {
         largestDifferenceMm(edt->GetOutput(), wvc::DistanceField::computeMm(unitGrid));
     std::printf("  ours, %d threads : %7.3f s wall, %7.3f s cpu\n", cores, all.wall, all.cpu);
     std::printf("  ours, 1 thread   : %7.3f s wall, %7.3f s cpu\n", one.wall, one.cpu);
-    std::printf("  VTK EDT (Saito)  : %7.3f s wall, %7.3f s cpu (squared voxels, doubles; run once)\n",
-                vtk.wall, vtk.cpu);
+    std::printf(
+        "  VTK EDT (Saito)  : %7.3f s wall, %7.3f s cpu (squared voxels, doubles; run once)\n",
+        vtk.wall, vtk.cpu);
     std::printf("  VTK / ours (all threads): %.1fx wall; 1 thread / all: %.2fx\n",
                 vtk.wall / all.wall, one.wall / all.wall);
     std::printf("  largest |ours - sqrt(VTK)| inside the lumen (unit spacing): %.4f voxels\n",

@@ -127,6 +127,9 @@ nlohmann::json machine(PaperHarness& h) {
     if (rev.empty() && std::getenv("WVC_SOURCE_DIR"))
         rev = firstLine(std::string("git -C '") + std::getenv("WVC_SOURCE_DIR") +
                         "' rev-parse HEAD 2>/dev/null");
+    if (rev.empty()) // the source tree this file was compiled from
+        rev = firstLine("git -C '" + std::filesystem::path(__FILE__).parent_path().string() +
+                        "' rev-parse HEAD 2>/dev/null");
     return {{"cpu", cpuModel()},
             {"cores", std::thread::hardware_concurrency()},
             {"gl_renderer", glRenderer(h)},

@@ -70,8 +70,7 @@ double pipelineFraction(const json& results) {
 
 std::string paperAcceptance(const json& results) {
     const std::vector<Check> checks = {
-        {"series of 5 / series of 1, client fps (Table 2 average)", seriesRatio(results), 2.3,
-         "x",
+        {"series of 5 / series of 1, client fps (Table 2 average)", seriesRatio(results), 2.3, "x",
          "Series hide the per-request latency (request round trip, first render, first "
          "transfer). The paper's PDA over 802.11b paid about 285 ms per request (3.5 fps at "
          "series 1) mostly in latency and a ~100 ms decode it could overlap with the next "
@@ -89,11 +88,11 @@ std::string paperAcceptance(const json& results) {
         {"endoscopic rendering with / without the distance field (Table 4, worst size)",
          distanceFieldSpeedup(results), 2.6, "x",
          "Measured live on this machine's OpenGL (llvmpipe, software, on a loaded CPU): the "
-         "ray caster's per-fragment cost is not shaped like a GPU's, and the small phantom's "
-         "lumen is narrow, so empty-space skipping saves less. A real GPU is needed to "
+         "ray caster's per-fragment cost is not shaped like a GPU's, and the phantom's "
+         "lumen is narrow, so empty-space skipping saves less; single-frame timings of the fast "
+         "views are noisy. A real GPU is needed to "
          "reproduce the paper's figure."},
-        {"pipelined client / link-renderer bound (worst size)", pipelineFraction(results), 0.9,
-         "",
+        {"pipelined client / link-renderer bound (worst size)", pipelineFraction(results), 0.9, "",
          "The client, server, relay and decoder share two loaded CPU cores with parallel "
          "builds; scheduling delays add to each frame."}};
     std::ostringstream r;

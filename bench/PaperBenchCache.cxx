@@ -34,9 +34,10 @@ const ComposedFrame& CachedFrameSource::frameAt(int cameraIndex, FrameSize size,
         return it->second;
     NavigationState s;
     const int count = inner_->cameraCount();
-    s.cameraIndex = samples_ == 1 ? 0
-                                  : static_cast<int>(std::lround(double(sample) * (count - 1) /
-                                                                 (samples_ - 1)));
+    s.cameraIndex =
+        samples_ == 1
+            ? 0
+            : static_cast<int>(std::lround(double(sample) * (count - 1) / (samples_ - 1)));
     return cache_.emplace(key, inner_->render(s, size, view)).first->second;
 }
 

@@ -60,20 +60,17 @@ nlohmann::json measureCodec(CodecId id, const std::vector<ComposedFrame>& frames
         std::vector<std::uint8_t> payload;
         enc.push_back(timedMs([&] { payload = codec->encode(f.image); }));
         RgbImage decoded;
-        dec.push_back(timedMs(
-            [&] { decoded = codec->decode(payload, f.image.width, f.image.height); }));
+        dec.push_back(
+            timedMs([&] { decoded = codec->decode(payload, f.image.width, f.image.height); }));
         RgbImage shown;
         disp.push_back(timedMs([&] { shown = quantizeRgb565(decoded); }));
         bytes.push_back(double(payload.size()));
         quality.push_back(psnr(f.image, shown));
     }
     const double b = paperMean(bytes);
-    return {{"codec", codecName(id)},
-            {"encode_ms", paperMean(enc)},
-            {"transfer_ms", b / rate * 1000.0},
-            {"decode_ms", paperMean(dec)},
-            {"display_ms", paperMean(disp)},
-            {"bytes_per_frame", b},
+    return {{"codec", codecName(id)},           {"encode_ms", paperMean(enc)},
+            {"transfer_ms", b / rate * 1000.0}, {"decode_ms", paperMean(dec)},
+            {"display_ms", paperMean(disp)},    {"bytes_per_frame", b},
             {"psnr_db", paperMean(quality)}};
 }
 
@@ -87,8 +84,8 @@ nlohmann::json runCodecExperiment(PaperHarness& h, const PaperOptions&) {
         nlohmann::json row =
             measureCodec(*codecIdFromWire(std::uint8_t(c)), frames, h.profile().bytesPerSecond);
         row["render_ms_live"] = liveMs;
-        row["render_ms_model"] = 1000.0 / CachedFrameSource::paperRenderFps(ViewType::Endoscopic,
-                                                                            FrameSize::Full);
+        row["render_ms_model"] =
+            1000.0 / CachedFrameSource::paperRenderFps(ViewType::Endoscopic, FrameSize::Full);
         rows.push_back(row);
     }
     return {{"frames", frames.size()},

@@ -28,8 +28,8 @@ std::vector<protocol::PenPosition> randomPenPath() {
 nlohmann::json dragRun(PaperHarness& h, FrameSize size, ViewType view, int repeats,
                        bool intermediate) {
     ViewerSettings s = h.clientSettings();
-    s.sizeMode = size == FrameSize::Full ? protocol::FrameSizeMode::Full
-                                         : protocol::FrameSizeMode::Half;
+    s.sizeMode =
+        size == FrameSize::Full ? protocol::FrameSizeMode::Full : protocol::FrameSizeMode::Half;
     s.mainView = view;
     s.codec = CodecId::Jpeg;
     const std::vector<std::vector<protocol::PenPosition>> paths(repeats, randomPenPath());
@@ -65,11 +65,11 @@ nlohmann::json runDragExperiment(PaperHarness& h, const PaperOptions& o) {
                 rows.push_back(dragRun(h, size, v, o.dragRepeats, inter));
                 std::cerr << "  drag " << rows.back().dump() << "\n";
             }
-    return {{"pen_path_seed", 20070401},
-            {"repeats", o.dragRepeats},
-            {"without_method",
-             "one single-frame drag per pen event (1 px segment: Eq. 1 gives N = 1)"},
-            {"rows", rows}};
+    return {
+        {"pen_path_seed", 20070401},
+        {"repeats", o.dragRepeats},
+        {"without_method", "one single-frame drag per pen event (1 px segment: Eq. 1 gives N = 1)"},
+        {"rows", rows}};
 }
 
 nlohmann::json runRenderExperiment(PaperHarness& h, const PaperOptions& o) {
@@ -95,16 +95,17 @@ nlohmann::json runRenderExperiment(PaperHarness& h, const PaperOptions& o) {
                     });
                 }
                 study->setSkipping(true);
-                row["speedup"] = row["fps_without_df"].get<double>() > 0
-                                     ? row["fps_with_df"].get<double>() /
-                                           row["fps_without_df"].get<double>()
-                                     : 0.0;
+                row["speedup"] =
+                    row["fps_without_df"].get<double>() > 0
+                        ? row["fps_with_df"].get<double>() / row["fps_without_df"].get<double>()
+                        : 0.0;
                 std::cerr << "  render " << row.dump() << "\n";
                 rows.push_back(row);
             }
         }
     });
-    return {{"repeats_endoscopic", o.renderRepeats}, {"rows", rows},
+    return {{"repeats_endoscopic", o.renderRepeats},
+            {"rows", rows},
             {"note", "one view rendered alone at side x side pixels (the main tile)"}};
 }
 

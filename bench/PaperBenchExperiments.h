@@ -17,10 +17,10 @@ struct PaperOptions {
     std::string outDir;
     std::string profileName = "paper";
     bool quick = false;
-    int frames = 200;     ///< frames per fly-through run (the paper: 1000)
-    int samples = 8;      ///< cached positions along the centerline
-    int liveFrames = 10;  ///< frames per live-rendering run
-    int dragRepeats = 10; ///< repetitions of the ten pen events
+    int frames = 150;    ///< frames per fly-through run (the paper: 1000)
+    int samples = 8;     ///< cached positions along the centerline
+    int liveFrames = 10; ///< frames per live-rendering run
+    int dragRepeats = 5; ///< repetitions of the ten pen events
     int renderRepeats = 3;
 };
 

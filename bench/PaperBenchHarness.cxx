@@ -44,7 +44,7 @@ void runSession(RemoteSession& session, const ViewerSettings& settings,
         throw ProtocolError("paper bench client: " + failure);
     QEventLoop closing;
     QObject::connect(&session, &RemoteSession::closed, &closing, &QEventLoop::quit);
-    QTimer::singleShot(5000, &closing, &QEventLoop::quit);
+    QTimer::singleShot(300, &closing, &QEventLoop::quit);
     session.goodbye();
     closing.exec();
 }

@@ -169,7 +169,9 @@ private:
         }
     }
 
-    static bool gone(const QTcpSocket* s) { return s->state() == QAbstractSocket::UnconnectedState; }
+    static bool gone(const QTcpSocket* s) {
+        return s->state() == QAbstractSocket::UnconnectedState;
+    }
 
     /// True when the connection is finished and can be removed.
     bool service(RelayConnection& c, double now) {
@@ -181,9 +183,8 @@ private:
             return true;
         }
         const bool upDone = gone(c.client) && c.client->bytesAvailable() == 0 && c.up.drained();
-        const bool downDone =
-            c.upstreamReady && gone(c.upstream) && c.upstream->bytesAvailable() == 0 &&
-            c.down.drained();
+        const bool downDone = c.upstreamReady && gone(c.upstream) &&
+                              c.upstream->bytesAvailable() == 0 && c.down.drained();
         if (upDone && !gone(c.upstream) && c.upstream->bytesToWrite() == 0)
             c.upstream->disconnectFromHost();
         if (downDone && !gone(c.client) && c.client->bytesToWrite() == 0)
@@ -260,7 +261,9 @@ LinkRelay::LinkRelay(LinkProfile profile, std::string targetHost, std::uint16_t 
     }
 }
 
-LinkRelay::~LinkRelay() { stop(); }
+LinkRelay::~LinkRelay() {
+    stop();
+}
 
 void LinkRelay::stop() {
     if (!context_)
@@ -279,6 +282,8 @@ void LinkRelay::stop() {
     core_ = nullptr;
 }
 
-LinkStats LinkRelay::stats() const { return core_->stats(); }
+LinkStats LinkRelay::stats() const {
+    return core_->stats();
+}
 
 } // namespace wvc::bench

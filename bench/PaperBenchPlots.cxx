@@ -163,7 +163,7 @@ std::vector<Line> sweepLines(const json& sweep, const char* key, double scale) {
                             {"full 480x576", QColor(200, 60, 30), {}}};
     for (const json& row : sweep)
         lines[row["size"] == "half" ? 0 : 1].points.emplace_back(row["series"].get<double>(),
-                                                                  row[key].get<double>() * scale);
+                                                                 row[key].get<double>() * scale);
     return lines;
 }
 
@@ -176,8 +176,8 @@ std::vector<std::string> writePaperPlots(const json& results, const std::string&
              sweepLines(sweep, "fps", 1.0));
     linePlot(at("fig9_speed.png"), "Fig. 9: transmission speed", "KB per second",
              sweepLines(sweep, "bytes_per_s", 1e-3));
-    linePlot(at("fig11_wait.png"), "Fig. 11: wait before the first frame of a series",
-             "seconds", sweepLines(sweep, "mean_wait_s", 1.0));
+    linePlot(at("fig11_wait.png"), "Fig. 11: wait before the first frame of a series", "seconds",
+             sweepLines(sweep, "mean_wait_s", 1.0));
     codecBars(at("fig8_codecs.png"), results["fig8_codecs"]["codecs"]);
     return {"fig8_codecs.png", "fig9_speed.png", "fig10_fps.png", "fig11_wait.png"};
 }

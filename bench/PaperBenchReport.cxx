@@ -22,7 +22,9 @@ std::string num(double v, int digits = 1) {
     return buf;
 }
 
-double d(const json& j, const char* key) { return j.contains(key) ? j[key].get<double>() : 0.0; }
+double d(const json& j, const char* key) {
+    return j.contains(key) ? j[key].get<double>() : 0.0;
+}
 
 /// Table 2 of the paper (half frames): fps per main view for series 1, 5, 10, 20.
 const std::map<std::string, std::vector<double>> kPaperTable2 = {
@@ -40,9 +42,9 @@ void codecSection(std::ostringstream& r, const json& fig8) {
       << "| codec | render live ms | render model ms | encode ms | transfer ms | decode ms "
          "| display ms | bytes/frame | PSNR dB |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const json& c : fig8["codecs"])
-        r << "| " << c["codec"].get<std::string>() << " | " << num(d(c, "render_ms_live"))
-          << " | " << num(d(c, "render_ms_model")) << " | " << num(d(c, "encode_ms"), 2)
-          << " | " << num(d(c, "transfer_ms"), 2) << " | " << num(d(c, "decode_ms"), 2) << " | "
+        r << "| " << c["codec"].get<std::string>() << " | " << num(d(c, "render_ms_live")) << " | "
+          << num(d(c, "render_ms_model")) << " | " << num(d(c, "encode_ms"), 2) << " | "
+          << num(d(c, "transfer_ms"), 2) << " | " << num(d(c, "decode_ms"), 2) << " | "
           << num(d(c, "display_ms"), 2) << " | " << num(d(c, "bytes_per_frame"), 0) << " | "
           << num(d(c, "psnr_db"), 2) << " |\n";
     r << "\n![per codec](fig8_codecs.png)\n\n";
@@ -82,34 +84,36 @@ void seriesSection(std::ostringstream& r, const json& s) {
         r << "| " << view;
         const int lengths[] = {1, 5, 10, 20};
         for (int i = 0; i < 4; ++i)
-            r << " | " << num(table2Fps(s["table2"], view, lengths[i])) << " / "
-              << num(paper[i]);
+            r << " | " << num(table2Fps(s["table2"], view, lengths[i])) << " / " << num(paper[i]);
         r << " |\n";
     }
     r << "\n## Figs. 9-11: speed, fps and wait against series length (endoscopic)\n\n"
       << "| size | series | KB/s | fps | wait before a series s |\n|---|---|---|---|---|\n";
     for (const json& row : s["sweep"])
-        r << "| " << row["size"].get<std::string>() << " | " << row["series"].get<int>()
-          << " | " << num(d(row, "bytes_per_s") / 1000.0) << " | " << num(d(row, "fps"))
-          << " | " << num(d(row, "mean_wait_s"), 3) << " |\n";
+        r << "| " << row["size"].get<std::string>() << " | " << row["series"].get<int>() << " | "
+          << num(d(row, "bytes_per_s") / 1000.0) << " | " << num(d(row, "fps")) << " | "
+          << num(d(row, "mean_wait_s"), 3) << " |\n";
     r << "\n![fps](fig10_fps.png) ![speed](fig9_speed.png) ![wait](fig11_wait.png)\n\n";
 }
 
 void pipelineAndLive(std::ostringstream& r, const json& p, const json& live) {
     r << "## Beyond the paper: pipelined client (series of 5, endoscopic)\n\n"
-      << "Bound = min(link rate / bytes per frame, render rate).\n\n"
-      << "| size | bound fps | waiting fps | pipelined fps | waiting / bound | pipelined / "
-         "bound |\n|---|---|---|---|---|---|\n";
+      << "Bound = min(link rate / bytes per frame, server frame rate), the server frame rate "
+         "being 1000 / (modelled render + measured compose and encode ms per frame).\n\n"
+      << "| size | link fps | server fps | bound fps | waiting fps | pipelined fps | waiting / "
+         "bound | pipelined / "
+         "bound |\n|---|---|---|---|---|---|---|---|\n";
     for (const json& row : p["rows"])
-        r << "| " << row["size"].get<std::string>() << " | " << num(d(row, "bound_fps")) << " | "
+        r << "| " << row["size"].get<std::string>() << " | " << num(d(row, "link_fps_bound"))
+          << " | " << num(d(row, "render_fps_bound")) << " | " << num(d(row, "bound_fps")) << " | "
           << num(d(row["waiting"], "fps")) << " | " << num(d(row["pipelined"], "fps")) << " | "
           << num(d(row, "waiting_fraction_of_bound") * 100, 0) << "% | "
           << num(d(row, "pipelined_fraction_of_bound") * 100, 0) << "% |\n";
     r << "\n## Live rendering (no cache, this machine's renderer)\n\n"
       << "| series | frames | fps | wait s |\n|---|---|---|---|\n";
     for (const json& row : live["rows"])
-        r << "| " << row["series"].get<int>() << " | " << row["frames_shown"].get<int>()
-          << " | " << num(d(row, "fps"), 2) << " | " << num(d(row, "mean_wait_s"), 2) << " |\n";
+        r << "| " << row["series"].get<int>() << " | " << row["frames_shown"].get<int>() << " | "
+          << num(d(row, "fps"), 2) << " | " << num(d(row, "mean_wait_s"), 2) << " |\n";
     r << "\n";
 }
 
@@ -130,9 +134,8 @@ void dragSection(std::ostringstream& r, const json& t3) {
                                 row["main_view"].get<std::string>() + " " +
                                 (row["intermediate"].get<bool>() ? "1" : "0");
         const auto& pp = paper.at(key);
-        r << "| " << row["size"].get<std::string>() << " | "
-          << row["main_view"].get<std::string>() << " | "
-          << (row["intermediate"].get<bool>() ? "with" : "without") << " | "
+        r << "| " << row["size"].get<std::string>() << " | " << row["main_view"].get<std::string>()
+          << " | " << (row["intermediate"].get<bool>() ? "with" : "without") << " | "
           << row["pen_events"].get<int>() << " | " << row["frames_shown"].get<int>() << " | "
           << num(d(row, "fps")) << " | " << pp.first << " | " << num(pp.second) << " |\n";
     }
@@ -178,7 +181,8 @@ void writePaperReport(const json& results, const PaperOptions& o) {
       << num(d(results["profile"], "bytes_per_s") / 1e6, 3) << " MB/s, one-way delay "
       << num(d(results["profile"], "one_way_delay_s") * 1000, 1) << " ms + jitter up to "
       << num(d(results["profile"], "jitter_s") * 1000, 1) << " ms)" << (o.quick ? ", --quick" : "")
-      << ".\n\nExperiments 1-4 replay frames rendered once (" << results["cached_samples"].get<int>()
+      << ".\n\nExperiments 1-4 replay frames rendered once ("
+      << results["cached_samples"].get<int>()
       << " positions along the centerline per size and main view; each state is served the "
          "frame of its nearest position) through the real server, link and client; the server "
          "sleeps the paper's render time (Table 4, with the distance field: 1/42.8 s "

@@ -11,7 +11,9 @@ namespace wvc::bench {
 
 namespace {
 
-const char* sizeName(FrameSize s) { return s == FrameSize::Full ? "full" : "half"; }
+const char* sizeName(FrameSize s) {
+    return s == FrameSize::Full ? "full" : "half";
+}
 
 nlohmann::json runJson(const ClientRun& r) {
     return {{"frames_shown", r.framesShown},
@@ -26,8 +28,8 @@ nlohmann::json runJson(const ClientRun& r) {
 ClientRun flyThrough(PaperHarness& h, FrameSize size, ViewType view, int series, int frames,
                      bool pipelined) {
     ViewerSettings s = h.clientSettings();
-    s.sizeMode = size == FrameSize::Full ? protocol::FrameSizeMode::Full
-                                         : protocol::FrameSizeMode::Half;
+    s.sizeMode =
+        size == FrameSize::Full ? protocol::FrameSizeMode::Full : protocol::FrameSizeMode::Half;
     s.mainView = view;
     s.seriesLength = series;
     s.codec = CodecId::Jpeg;
@@ -102,13 +104,22 @@ nlohmann::json runPipelineExperiment(PaperHarness& h, const PaperOptions& o) {
     for (FrameSize size : {FrameSize::Half, FrameSize::Full}) {
         const ClientRun waiting = flyThrough(h, size, ViewType::Endoscopic, 5, o.frames, false);
         const ClientRun piped = flyThrough(h, size, ViewType::Endoscopic, 5, o.frames, true);
-        const double renderFps = CachedFrameSource::paperRenderFps(ViewType::Endoscopic, size);
+        const double modelFps = CachedFrameSource::paperRenderFps(ViewType::Endoscopic, size);
+        // The server's frame rate: modelled render time plus the measured compose/encode.
+        const SessionStats& st = piped.stats;
+        const double serverMs =
+            st.framesReceived
+                ? (st.serverRenderMsTotal + st.serverComposeMsTotal + st.serverEncodeMsTotal) /
+                      st.framesReceived
+                : 1000.0 / modelFps;
+        const double renderFps = 1000.0 / std::max(1e-3, serverMs);
         const double bytes = std::max(1.0, piped.bytesPerFrame());
         const double linkFps = h.profile().bytesPerSecond / bytes;
         const double bound = std::min(linkFps, renderFps);
         rows.push_back({{"size", sizeName(size)},
                         {"series", 5},
                         {"link_fps_bound", linkFps},
+                        {"model_render_fps", modelFps},
                         {"render_fps_bound", renderFps},
                         {"bound_fps", bound},
                         {"waiting", runJson(waiting)},
@@ -133,8 +144,8 @@ nlohmann::json runLiveSeriesExperiment(PaperHarness& h, const PaperOptions& o) {
         std::cerr << "  live series " << n << ": " << row["fps"].get<double>() << " fps\n";
     }
     h.onSource([](CachedFrameSource& s) { s.setLive(false); });
-    return {{"frames_per_run", o.liveFrames}, {"render_time", "live (this machine)"},
-            {"rows", rows}};
+    return {
+        {"frames_per_run", o.liveFrames}, {"render_time", "live (this machine)"}, {"rows", rows}};
 }
 
 } // namespace wvc::bench

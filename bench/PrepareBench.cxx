@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <ftw.h>
 #include <string>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -97,10 +98,11 @@ double processCpuSeconds() {
         const auto start = Clock::now();
         wvc::Study study = wvc::prepareStudy(ct, options);
         const double prepareS = since(start);
+        const double prepareCpuS = processCpuSeconds();
         const auto writeStart = Clock::now();
         wvc::StudyFolder::write(studyDir, study);
         std::printf("  %-10s %7.2f s wall %7.2f s cpu   (all five stages)\n", "total", prepareS,
-                    processCpuSeconds());
+                    prepareCpuS);
         std::printf("  %-10s %7.2f s   study folder (zlib level 1)\n", "write", since(writeStart));
         std::printf("  peak memory of the preparation (VmHWM): %.0f MiB\n", peakResidentMiB());
     } catch (const std::exception& e) {
@@ -120,21 +122,24 @@ vtkSmartPointer<vtkImageData> readLumen(const std::string& studyDir) {
 }
 
 /// Our distance field and VTK's on the same mask: times and agreement of the stored bytes.
-void compareDistance(vtkImageData* lumen, int threads) {
+void compareDistance(vtkImageData* anisotropic, int threads) {
+    // Compared on unit spacing: VTK 9.1's ConsiderAnisotropy does not scale the axes the way
+    // mm distances do (a 1.4 mm step counts 1, a 2.0 mm step 2), so only voxel units give
+    // comparable numbers. The work is the same.
+    auto lumen = vtkSmartPointer<vtkImageData>::New();
+    lumen->ShallowCopy(anisotropic);
+    lumen->SetSpacing(1.0, 1.0, 1.0);
     auto t = Clock::now();
     vtkSmartPointer<vtkImageData> ours = wvc::DistanceField::compute(lumen, {}, threads);
     const double oursS = since(t);
     auto vtk = vtkSmartPointer<vtkImageEuclideanDistance>::New();
     vtk->SetInputData(lumen);
     vtk->InitializeOn();
-    vtk->ConsiderAnisotropyOn();
+    vtk->ConsiderAnisotropyOff();
     vtk->SetAlgorithmToSaito();
     t = Clock::now();
     vtk->Update();
     const double vtkS = since(t);
-    double spacing[3];
-    lumen->GetSpacing(spacing);
-    const double minSpacing = std::min({spacing[0], spacing[1], spacing[2]});
     vtkImageData* ref = vtk->GetOutput();
     const auto* o = static_cast<const unsigned char*>(ours->GetScalarPointer());
     const auto* m = static_cast<const unsigned char*>(lumen->GetScalarPointer());
@@ -144,15 +149,23 @@ void compareDistance(vtkImageData* lumen, int threads) {
             continue;
         ++lumenVoxels;
         const double d2 = ref->GetPointData()->GetScalars()->GetComponent(v, 0);
-        // A relative 1e-6 keeps exact squared distances (4.0 computed as 3.9999999) on the
-        // right side of the floor.
-        differ += o[v] !=
-                  wvc::DistanceField::toByte(float(d2 / (minSpacing * minSpacing) * (1.0 + 1e-6)));
+        // A relative 1e-6 keeps exact squares (4.0 computed as 3.9999999) on the right side
+        // of the floor.
+        differ += o[v] != wvc::DistanceField::toByte(float(d2 * (1.0 + 1e-6)));
     }
-    std::printf("distance field on the same %lld-voxel lumen mask:\n", lumenVoxels);
+    std::printf("distance field on the same %lld-voxel lumen mask (unit spacing):\n", lumenVoxels);
     std::printf("  wvc DistanceField          %7.2f s\n", oursS);
     std::printf("  vtkImageEuclideanDistance  %7.2f s   (%.1fx slower; %lld stored bytes differ)\n",
                 vtkS, vtkS / std::max(oursS, 1e-9), differ);
+}
+
+int removeEntry(const char* path, const struct stat*, int, struct FTW*) {
+    return ::remove(path);
+}
+
+/// Deletes the bench's scratch folder and everything in it.
+void removeTree(const std::string& dir) {
+    ::nftw(dir.c_str(), removeEntry, 16, FTW_DEPTH | FTW_PHYS);
 }
 
 int runPrepareBench(int argc, char** argv) {
@@ -187,7 +200,7 @@ int runPrepareBench(int argc, char** argv) {
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     if (ok && a.compareVtk)
         compareDistance(readLumen(studyDir), threads);
-    std::system(("rm -rf '" + dir + "'").c_str());
+    removeTree(dir);
     return ok ? 0 : 1;
 }
 

@@ -32,7 +32,9 @@ int runHeadless(int argc, char** argv) {
     return app.exec();
 }
 
-int runGui(int argc, char** argv) { return wvc::runHandheldApp(argc, argv); }
+int runGui(int argc, char** argv) {
+    return wvc::runHandheldApp(argc, argv);
+}
 
 } // namespace
 

@@ -12,6 +12,7 @@
 #include <vtkSmartPointer.h>
 
 #include <chrono>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -80,6 +81,14 @@ Arguments parseArguments(int argc, char** argv) {
     return a;
 }
 
+/// Whether two paths name the same file or folder (the same text when one cannot be resolved).
+bool sameFile(const std::string& a, const std::string& b) {
+    char ra[PATH_MAX], rb[PATH_MAX];
+    if (::realpath(a.c_str(), ra) && ::realpath(b.c_str(), rb))
+        return std::string(ra) == rb;
+    return a == b;
+}
+
 /// True (after saying so) when the study folder already holds a valid study of this input.
 bool reuseExisting(const Arguments& a) {
     if (a.force || !wvc::StudyFolder::exists(a.studyDir))
@@ -92,7 +101,7 @@ bool reuseExisting(const Arguments& a) {
                   << "); preparing it again" << std::endl;
         return false;
     }
-    if (existing.info.source != a.input)
+    if (!sameFile(existing.info.source, a.input))
         throw wvc::InputError(a.studyDir + " holds a study of '" + existing.info.source +
                               "', not of '" + a.input + "'; use --force to replace it");
     std::cout << "reusing the study in " << a.studyDir << " (" << existing.info.cameraCount

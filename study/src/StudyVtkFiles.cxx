@@ -93,7 +93,9 @@ template <class Writer> void writeAtomically(const std::string& path, vtkDataObj
         writer->SetFileName(tmp.c_str());
         writer->SetDataModeToAppended();
         writer->EncodeAppendedDataOff();
-        writer->SetCompressorTypeToZLib();
+        // LZ4: several times faster than zlib to write and to read (the workstation opens a
+        // study at once), for somewhat larger files; every VTK XML reader decodes it.
+        writer->SetCompressorTypeToLZ4();
         writer->SetCompressionLevel(1);
         if (!writer->Write() || writer->GetErrorCode() != 0)
             error = capture.firstError().empty() ? "write failed" : capture.firstError();

@@ -31,12 +31,14 @@ foreach(src IN LISTS protocol_sources)
     list(APPEND fuzz_sources ${protocol_dir}/${src})
   endif()
 endforeach()
+file(GLOB fuzz_headers ${protocol_dir}/include/wvc/protocol/*.h ${protocol_dir}/src/*.h
+  ${core_dir}/include/wvc/core/*.h)
 set(fuzzer ${CMAKE_BINARY_DIR}/tests/fuzz_protocol_parser)
 add_custom_command(OUTPUT ${fuzzer}
   COMMAND ${WVC_CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined
           -fno-sanitize-recover=undefined -I${protocol_dir}/include -I${protocol_dir}/src
           -I${core_dir}/include ${fuzz_sources} -o ${fuzzer}
-  DEPENDS ${fuzz_sources}
+  DEPENDS ${fuzz_sources} ${fuzz_headers}
   COMMENT "Building fuzz_protocol_parser with ${WVC_CLANGXX}"
   VERBATIM)
 

@@ -3,8 +3,6 @@ if(NOT TARGET wvc-bench)
   return()
 endif()
 
-# The paper bench draws its plots with QPainter on QImage (bench/PaperBenchPlots.cxx).
-target_link_libraries(wvc-bench PRIVATE Qt5::Gui)
 
 wvc_add_test(NAME test_paper_link LABEL remote
   SOURCES test_paper_link.cxx ${CMAKE_SOURCE_DIR}/bench/PaperBenchLink.cxx

@@ -61,8 +61,8 @@ TEST(PaperBenchSmoke, QuickRunFillsEveryTable) {
     expectRows(r["live_series"]["rows"], 2, "live series");
     expectRows(r["table4_render"]["rows"], 12, "Table 4");
     EXPECT_LE(r["link"]["max_pacer_excess_bytes"].get<double>(), 0.0);
-    for (const char* f : {"report.md", "fig8_codecs.png", "fig9_speed.png", "fig10_fps.png",
-                          "fig11_wait.png"})
+    for (const char* f :
+         {"report.md", "fig8_codecs.png", "fig9_speed.png", "fig10_fps.png", "fig11_wait.png"})
         EXPECT_GT(fs::file_size(out / f), 100u) << f;
 }
 

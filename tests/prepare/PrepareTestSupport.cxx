@@ -48,6 +48,23 @@ void removeTree(const std::string& path) {
     }
 }
 
+/// @brief Removes the scratch folders of this process when it ends (unless
+/// WVC_KEEP_TEST_TMP is set, to look at them).
+struct ScratchRegistry {
+    std::vector<std::string> dirs;
+    ~ScratchRegistry() {
+        if (std::getenv("WVC_KEEP_TEST_TMP"))
+            return;
+        for (const auto& d : dirs)
+            removeTree(d);
+    }
+};
+
+ScratchRegistry& scratchRegistry() {
+    static ScratchRegistry registry;
+    return registry;
+}
+
 } // namespace
 
 ProcessResult runProcess(const std::vector<std::string>& argv, double timeoutS) {
@@ -99,6 +116,7 @@ std::string makeScratchDir(const std::string& tag) {
                             std::to_string(counter++);
     removeTree(dir);
     ::mkdir(dir.c_str(), 0755);
+    scratchRegistry().dirs.push_back(dir);
     return dir;
 }
 

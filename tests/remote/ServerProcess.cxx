@@ -1,6 +1,7 @@
 #include "ServerProcess.h"
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QRegularExpression>
 
 #include <cstdlib>
@@ -46,8 +47,11 @@ ServerProcess::ServerProcess(const std::string& study, const std::vector<std::st
     if (!process_.waitForStarted(10000))
         return;
     // The first stdout line, within 60 s (reading the study and creating the GL context).
-    while (!process_.canReadLine() && process_.state() == QProcess::Running)
-        process_.waitForReadyRead(60000);
+    QElapsedTimer waited;
+    waited.start();
+    while (!process_.canReadLine() && process_.state() == QProcess::Running &&
+           waited.elapsed() < 60000)
+        process_.waitForReadyRead(1000);
     readyLine_ = process_.readLine().trimmed().toStdString();
     const QRegularExpression re("^listening on (\\S+):(\\d+) token (\\S+)$");
     const QRegularExpressionMatch m = re.match(QString::fromStdString(readyLine_));

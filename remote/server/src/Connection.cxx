@@ -3,7 +3,10 @@
 #include "wvc/protocol/MessageEncoder.h"
 
 #include <QHostAddress>
+#include <QSslSocket>
 #include <QTcpSocket>
+
+#include <sys/socket.h>
 
 namespace wvc {
 
@@ -81,12 +84,33 @@ void Connection::close(const std::string& reason) {
             clientId_ ? " (client " + std::to_string(clientId_) + ")" : std::string();
         log_("connection " + peer_ + who + " closed: " + reason);
     }
-    socket_->disconnectFromHost();
+    // Lingering close: send what is queued (a Refusal), then FIN, and drain what the peer
+    // still sends for a moment, so that its unread data never turns our close into a reset
+    // that would discard the Refusal before the peer reads it.
+    // TLS keeps its own buffers below bytesToWrite(): close it the ordinary way.
+    if (qobject_cast<QSslSocket*>(socket_))
+        socket_->disconnectFromHost();
+    else if (socket_->bytesToWrite() == 0)
+        shutdownWrite();
+    else
+        connect(socket_, &QTcpSocket::bytesWritten, this, [this] {
+            if (socket_->bytesToWrite() == 0)
+                shutdownWrite();
+        });
     QTimer::singleShot(kCloseGraceMs, this, [this] {
         socket_->abort();
         deleteLater();
     });
     events_.onClosed(*this);
+}
+
+void Connection::shutdownWrite() {
+    if (writeShutDown_)
+        return;
+    writeShutDown_ = true;
+    const qintptr fd = socket_->socketDescriptor();
+    if (fd >= 0)
+        ::shutdown(static_cast<int>(fd), SHUT_WR);
 }
 
 bool Connection::withinRate() {
@@ -98,6 +122,10 @@ bool Connection::withinRate() {
 }
 
 void Connection::readAvailable() {
+    if (closed_) {
+        socket_->readAll(); // draining during a lingering close
+        return;
+    }
     char chunk[kReadChunk];
     while (!closed_ && socket_->bytesAvailable() > 0) {
         const qint64 n = socket_->read(chunk, kReadChunk);

@@ -56,6 +56,7 @@ public:
 
 private:
     void readAvailable();
+    void shutdownWrite();
     bool withinRate();
     QTcpSocket* socket_;
     ServerLimits limits_;
@@ -69,6 +70,7 @@ private:
     Role role_ = Role::Pending;
     std::uint32_t clientId_ = 0;
     bool closed_ = false;
+    bool writeShutDown_ = false;
     std::string peer_;
 };
 
