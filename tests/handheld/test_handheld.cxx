@@ -5,6 +5,7 @@
 #include "wvc/widgets/ControlPanel.h"
 #include "wvc/widgets/FrameView.h"
 #include "wvc/widgets/HandheldWindow.h"
+#include "wvc/widgets/QtImageConversion.h"
 
 #include <QApplication>
 #include <QProcess>
@@ -19,13 +20,6 @@ using namespace wvc;
 namespace {
 QString gStudyDir;
 
-RgbImage toRgb(const QImage& in) {
-    const QImage img = in.convertToFormat(QImage::Format_RGB888);
-    RgbImage out(img.width(), img.height());
-    for (int y = 0; y < img.height(); ++y)
-        std::copy(img.constScanLine(y), img.constScanLine(y) + img.width() * 3, out.row(y));
-    return out;
-}
 } // namespace
 
 /// @brief A server process and one VGA window for the sequence of user steps.
@@ -203,7 +197,7 @@ private slots:
             QCOMPARE(shot.size(), expected.size());
             // Same threshold and reason as the workstation's: 30 dB absorbs font and JPEG
             // rounding differences, a missing view or overlay does not pass.
-            const double psnr = wvc::psnr(toRgb(expected), toRgb(shot));
+            const double psnr = wvc::psnr(toRgbImage(expected), toRgbImage(shot));
             QVERIFY2(psnr >= 30.0, qPrintable(QString("%1 PSNR %2 dB").arg(name).arg(psnr)));
         }
     }

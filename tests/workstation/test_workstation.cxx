@@ -4,6 +4,7 @@
 #include "wvc/codecs/ImageQuality.h"
 #include "wvc/rendering/EndoscopicScene.h"
 #include "wvc/study/StudyFolder.h"
+#include "wvc/widgets/QtImageConversion.h"
 #include "wvc/workstation/NavigationController.h"
 #include "wvc/workstation/SceneViewWidget.h"
 #include "wvc/workstation/ServePanel.h"
@@ -19,6 +20,7 @@
 #include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
@@ -32,14 +34,6 @@ using namespace wvc;
 
 namespace {
 QString gStudyDir;
-
-RgbImage toRgb(const QImage& in) {
-    const QImage img = in.convertToFormat(QImage::Format_RGB888);
-    RgbImage out(img.width(), img.height());
-    for (int y = 0; y < img.height(); ++y)
-        std::copy(img.constScanLine(y), img.constScanLine(y) + img.width() * 3, out.row(y));
-    return out;
-}
 
 double distanceMm(const double* a, const std::array<double, 3>& b) {
     return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
@@ -195,6 +189,8 @@ private slots:
     void screenshotMatchesTheBaseline() {
         window_->navigation()->jumpTo(30);
         QTest::qWait(200);
+        // The status message names the study's path, which differs between checkouts: mask it.
+        window_->statusBar()->showMessage("status");
         const QImage shot = window_->grab().toImage();
         const QString baseline =
             qEnvironmentVariable("WVC_SOURCE_DIR") + "/tests/workstation/baselines/workstation.png";
@@ -207,7 +203,7 @@ private slots:
         // Threshold: the same Mesa/Qt build renders the window bit-identically; 30 dB
         // absorbs font hinting and llvmpipe rounding differences across machines while a
         // missing or misplaced view (tens of dB down) still fails.
-        const double psnr = wvc::psnr(toRgb(expected), toRgb(shot));
+        const double psnr = wvc::psnr(toRgbImage(expected), toRgbImage(shot));
         QVERIFY2(psnr >= 30.0, qPrintable(QString("screenshot PSNR %1 dB").arg(psnr)));
     }
 

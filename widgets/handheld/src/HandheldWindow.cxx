@@ -4,6 +4,7 @@
 #include "wvc/codecs/ImageQuality.h"
 #include "wvc/widgets/ControlPanel.h"
 #include "wvc/widgets/FrameView.h"
+#include "wvc/widgets/QtImageConversion.h"
 
 #include <QContextMenuEvent>
 #include <QMenu>
@@ -19,13 +20,6 @@ namespace {
 constexpr int kDragFlushMs = 80;
 constexpr int kReconnectMs = 2000;
 constexpr int kMaxReconnectTries = 30;
-
-QImage toQImage(const RgbImage& image) {
-    QImage out(image.width, image.height, QImage::Format_RGB888);
-    for (int y = 0; y < image.height; ++y)
-        std::copy(image.row(y), image.row(y) + image.width * 3, out.scanLine(y));
-    return out;
-}
 } // namespace
 
 HandheldWindow::HandheldWindow(Screen screen, QWidget* parent)

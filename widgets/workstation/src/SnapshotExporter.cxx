@@ -1,6 +1,7 @@
 #include "wvc/workstation/SnapshotExporter.h"
 
 #include "wvc/rendering/StudyFrameSource.h"
+#include "wvc/widgets/QtImageConversion.h"
 #include "wvc/widgets/QtOverlayPainter.h"
 #include "wvc/workstation/NavigationController.h"
 #include "wvc/workstation/SceneViewWidget.h"

@@ -1,5 +1,7 @@
 #include "wvc/workstation/StudyViews.h"
 
+#include "wvc/widgets/QtImageConversion.h"
+
 #include <glm/geometric.hpp>
 
 #include <limits>
@@ -47,13 +49,6 @@ int StudyViews::nearestCamera(const glm::dvec3& worldMm) const {
         }
     }
     return best;
-}
-
-QImage toQImage(const RgbImage& image) {
-    QImage out(image.width, image.height, QImage::Format_RGB888);
-    for (int y = 0; y < image.height; ++y)
-        std::copy(image.row(y), image.row(y) + image.width * 3, out.scanLine(y));
-    return out;
 }
 
 } // namespace wvc

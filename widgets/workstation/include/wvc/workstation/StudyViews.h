@@ -44,7 +44,4 @@ private:
     SlicePlane planes_[4];
 };
 
-/// RgbImage -> QImage (deep copy, RGB888).
-QImage toQImage(const RgbImage& image);
-
 } // namespace wvc
