@@ -103,7 +103,8 @@ double processCpuSeconds() {
         wvc::StudyFolder::write(studyDir, study);
         std::printf("  %-10s %7.2f s wall %7.2f s cpu   (all five stages)\n", "total", prepareS,
                     prepareCpuS);
-        std::printf("  %-10s %7.2f s   study folder (zlib level 1)\n", "write", since(writeStart));
+        std::printf("  %-10s %7.2f s   study folder (LZ4-compressed VTK XML)\n", "write",
+                    since(writeStart));
         std::printf("  peak memory of the preparation (VmHWM): %.0f MiB\n", peakResidentMiB());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "wvc-bench prepare: %s\n", e.what());

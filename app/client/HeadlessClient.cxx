@@ -5,8 +5,10 @@
 #include "wvc/core/Error.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QTimer>
 
+#include <cstdio>
 #include <iostream>
 
 namespace wvc {
@@ -33,7 +35,26 @@ void HeadlessClient::start() {
     } catch (const Error& e) {
         return failAndExit(e.exitCode(), e.what());
     }
+    if (!options_.savePayloadsDir.empty()) {
+        if (!QDir().mkpath(QString::fromStdString(options_.savePayloadsDir)))
+            return failAndExit(Error(Error::Kind::Io, "").exitCode(),
+                               "cannot create the folder " + options_.savePayloadsDir);
+        connect(&session_, &RemoteSession::frameArrived, this, &HeadlessClient::savePayload);
+    }
     session_.start(options_.settings);
+}
+
+void HeadlessClient::savePayload(const protocol::Frame& frame) {
+    // frame-NNNNNN.<codec>: the image payload exactly as it came off the wire (e.g. a JPEG
+    // stream), for checking it with an independent decoder.
+    char name[64];
+    std::snprintf(name, sizeof name, "/frame-%06u.%s", frame.frameIndex,
+                  protocol::codecWireName(frame.codec));
+    try {
+        writeFileAtomically(options_.savePayloadsDir + name, frame.image);
+    } catch (const Error& e) {
+        failAndExit(e.exitCode(), e.what());
+    }
 }
 
 void HeadlessClient::onFrameShown(const DecodedFramePtr& frame) {

@@ -27,6 +27,7 @@ private:
     enum class Step { Connecting, Refresh, Drag, Play, Resume, Done };
     void onIdle();
     void onFrameShown(const DecodedFramePtr& frame);
+    void savePayload(const protocol::Frame& frame);
     void advance();
     void finish();
     void failAndExit(int code, const std::string& message);

@@ -86,6 +86,8 @@ bool applyValueOption(const std::string& name, const std::string& v, HeadlessOpt
         o.saveFramesDir = v;
     else if (name == "--save-plain-frames")
         o.savePlainDir = v;
+    else if (name == "--save-payloads")
+        o.savePayloadsDir = v;
     else if (name == "--stats")
         o.statsPath = v;
     else if (name == "--display-ms")
@@ -110,7 +112,8 @@ const char* headlessUsage() {
            "         [--codec raw|zlib|png|jpeg|fs|fs-png|ccc|ccc-zlib] [--quality Q]\n"
            "         [--size full|half|auto] [--main-view V] [--drag x1,y1;x2,y2;...]\n"
            "         [--zoom-drag] [--pause-after K] [--pipelined] [--display-ms MS]\n"
-           "         [--save-frames DIR] [--save-plain-frames DIR] [--stats FILE.json]\n"
+           "         [--save-frames DIR] [--save-plain-frames DIR] [--save-payloads DIR]\n"
+           "         [--stats FILE.json]\n"
            "         [--timeout S]\n"
            "         [--tls] [--tls-ca CA.pem] [--tls-pin SHA256] [--name NAME]\n"
            "Connects, shows one still (refresh), then does the drag, then plays N frames in\n"

@@ -20,8 +20,9 @@ struct HeadlessOptions {
     std::vector<protocol::PenPosition> drag; ///< --drag x1,y1;x2,y2;...
     bool zoomDrag = false;                   ///< --zoom-drag: the drag zooms instead of rotating
     std::string saveFramesDir;               ///< --save-frames DIR: shown frames, overlays drawn in
-    std::string savePlainDir; ///< --save-plain-frames DIR: decoded images, no overlays
-    std::string statsPath;    ///< --stats FILE.json
+    std::string savePlainDir;    ///< --save-plain-frames DIR: decoded images, no overlays
+    std::string savePayloadsDir; ///< --save-payloads DIR: image payloads as received
+    std::string statsPath;       ///< --stats FILE.json
 };
 
 /// Usage text for --help.

@@ -10,6 +10,7 @@
 #include <QApplication>
 #include <QProcess>
 #include <QSignalSpy>
+#include <QTcpServer>
 #include <QTest>
 #include <QToolButton>
 
@@ -210,6 +211,44 @@ private slots:
         w.connectTo(s);
         QVERIFY(failed.wait(30000));
         QVERIFY2(w.message().contains("refused"), qPrintable(w.message()));
+    }
+
+    void reconnectsAfterADropAndResumesWhereItWas() {
+        // A server on a fixed port, so that the window can find it again after the drop.
+        QTcpServer probe;
+        QVERIFY(probe.listen(QHostAddress::LocalHost, 0));
+        const QString port = QString::number(probe.serverPort());
+        probe.close();
+        auto startServer = [&](QProcess& p) {
+            p.start(qEnvironmentVariable("WVC_BIN_DIR") + "/wvc-server",
+                    {gStudyDir, "--port", port, "--token", "handheld-test"});
+            QVERIFY(p.waitForStarted(10000));
+            QTRY_VERIFY_WITH_TIMEOUT(p.canReadLine(), 60000);
+        };
+        QProcess first;
+        startServer(first);
+        HandheldWindow w;
+        ViewerSettings s = settings_;
+        s.port = static_cast<std::uint16_t>(port.toInt());
+        std::vector<DecodedFramePtr> frames;
+        connect(&w, &HandheldWindow::frameDisplayed, this,
+                [&frames](DecodedFramePtr f) { frames.push_back(f); });
+        w.connectTo(s);
+        QTRY_VERIFY_WITH_TIMEOUT(!frames.empty() && w.session()->isIdle(), 60000);
+        w.session()->step(7);
+        QTRY_VERIFY_WITH_TIMEOUT(frames.back()->info.cameraIndex == 7 && w.session()->isIdle(),
+                                 60000);
+        first.kill(); // the server goes away under the viewer
+        first.waitForFinished(10000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.message().contains("Reconnecting"), 30000);
+        const size_t before = frames.size();
+        QProcess second;
+        startServer(second);
+        QTRY_VERIFY_WITH_TIMEOUT(frames.size() > before, 60000);
+        QCOMPARE(frames.back()->info.cameraIndex, 7); // resumed at the frame it was on
+        QVERIFY(w.message().isEmpty());
+        second.terminate();
+        second.waitForFinished(10000);
     }
 
     void cleanupTestCase() {

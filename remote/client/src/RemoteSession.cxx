@@ -184,6 +184,7 @@ void RemoteSession::onFrameReceived(std::shared_ptr<Frame> frame) {
     ++stats_.framesReceived;
     stats_.bytesImage += frame->image.size();
     stats_.bytesVector += frame->vector.size();
+    emit frameArrived(*frame);
     if (frame->commandSeq < dropBeforeSeq_) {
         ++stats_.framesDropped;
         return;

@@ -71,6 +71,8 @@ public:
 signals:
     void ready();
     void frameShown(wvc::DecodedFramePtr frame);
+    /// Every frame as it arrives, payloads included, before decoding (direct connections).
+    void frameArrived(const wvc::protocol::Frame& frame);
     void commandFinished(const wvc::protocol::CommandDone& done);
     /// A non-fatal ErrorReport from the server.
     void serverError(const QString& message);
