@@ -42,6 +42,7 @@ HandheldWindow::HandheldWindow(Screen screen, QWidget* parent)
     reconnectTimer_->setSingleShot(true);
     connect(reconnectTimer_, &QTimer::timeout, this, [this] { connectTo(settings_); });
     rgb565_ = QSettings().value("handheld/rgb565", false).toBool();
+    clock_.start();
     wirePanel();
     wireView();
     showMessage(tr("Not connected"));
@@ -170,6 +171,9 @@ void HandheldWindow::onFrame(DecodedFramePtr frame) {
         return;
     }
     current_ = frame;
+    shownAtMs_.append(clock_.elapsed());
+    if (shownAtMs_.size() > 10)
+        shownAtMs_.removeFirst();
     resumeCamera_ = frame->info.cameraIndex;
     const RgbImage& shown = rgb565_ ? quantizeRgb565(frame->image) : frame->image;
     view_->showFrame(toQImage(shown), frame->overlays,
@@ -203,8 +207,13 @@ void HandheldWindow::updateStatus() {
     const SessionStats& s = session_->stats();
     const double perFrame =
         s.framesReceived ? double(s.bytesImage + s.bytesVector) / s.framesReceived : 0.0;
+    // Frames per second over the last ten frames shown, so the figure follows what is on
+    // screen now (a whole-session average would sink while paused).
+    const double spanS =
+        shownAtMs_.size() > 1 ? (shownAtMs_.back() - shownAtMs_.front()) / 1000.0 : 0.0;
+    const double fps = spanS > 0 ? (shownAtMs_.size() - 1) / spanS : 0.0;
     panel_->setStatus(tr("%1 fps  %2 kB/frame  wait %3 s")
-                          .arg(s.fps(), 0, 'f', 1)
+                          .arg(fps, 0, 'f', 1)
                           .arg(perFrame / 1024.0, 0, 'f', 1)
                           .arg(s.meanWaitS(), 0, 'f', 2));
 }

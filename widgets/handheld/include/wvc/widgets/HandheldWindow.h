@@ -7,6 +7,7 @@
 #include "wvc/client/ViewerError.h"
 #include "wvc/client/ViewerSettings.h"
 
+#include <QElapsedTimer>
 #include <QPointF>
 #include <QVector>
 #include <QWidget>
@@ -76,6 +77,8 @@ private:
     int reconnectTries_ = 0;
     DecodedFramePtr current_;
     QString message_;
+    QElapsedTimer clock_;
+    QVector<qint64> shownAtMs_; ///< when the last few frames were shown (for the fps)
 };
 
 } // namespace wvc
