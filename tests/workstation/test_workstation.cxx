@@ -186,6 +186,19 @@ private slots:
         QVERIFY(!panel->isServing());
     }
 
+    void reopeningAStudyReplacesWhatRendersIt() {
+        // The composed-frame renderer of the first study must not outlive it.
+        QVERIFY(
+            !window_->exporter()->composedFrame(FrameSize::Half, ViewType::Axial, false).isNull());
+        QSignalSpy opened(window_, &WorkstationWindow::studyOpened);
+        window_->openPath(gStudyDir);
+        QVERIFY(opened.wait(60000));
+        const QImage frame =
+            window_->exporter()->composedFrame(FrameSize::Half, ViewType::Axial, false);
+        QCOMPARE(frame.size(), QSize(240, 288));
+        QCOMPARE(window_->navigation()->state().cameraIndex, 0);
+    }
+
     void screenshotMatchesTheBaseline() {
         window_->navigation()->jumpTo(30);
         QTest::qWait(200);

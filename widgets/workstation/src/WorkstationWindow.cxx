@@ -229,6 +229,9 @@ void WorkstationWindow::onProgress(const QString& stage, int index, double fract
 void WorkstationWindow::showStudy(std::shared_ptr<const Study> study, const QString& folder) {
     delete progress_;
     progress_ = nullptr;
+    // The composed-frame renderer and the server borrow the old study: let go of them first.
+    serve_->stopServing();
+    exporter_->resetFrameSource();
     endoscopic_->setRenderer(nullptr);
     overview_->setRenderer(nullptr);
     views_ = std::make_unique<StudyViews>(std::move(study));
