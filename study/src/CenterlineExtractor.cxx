@@ -3,6 +3,8 @@
 
 #include "wvc/study/CenterlineExtractor.h"
 
+#include "MaskBytes.h"
+
 #include "CenterlineGeometry.h"
 #include "CenterlineGraph.h"
 
@@ -29,19 +31,6 @@ constexpr size_t kMaxPieces = 32;     ///< a colon is never in more pieces; the 
 constexpr double kRectumTieMm = 15.0; ///< ends this close in height are a tie
 
 using Line = std::vector<CenterlineVec>;
-
-/// The mask as bytes: the array itself when it already is uint8, else a 0/1 copy.
-const uint8_t* maskBytes(vtkImageData* mask, std::vector<uint8_t>& copy) {
-    vtkDataArray* scalars = mask->GetPointData() ? mask->GetPointData()->GetScalars() : nullptr;
-    if (!scalars || scalars->GetNumberOfComponents() != 1)
-        throw InputError("centerline: the lumen mask has no single-component voxel values");
-    if (auto* bytes = vtkUnsignedCharArray::SafeDownCast(scalars))
-        return bytes->GetPointer(0);
-    copy.resize(size_t(scalars->GetNumberOfTuples()));
-    for (vtkIdType v = 0; v < scalars->GetNumberOfTuples(); ++v)
-        copy[size_t(v)] = scalars->GetTuple1(v) != 0 ? 1 : 0;
-    return copy.data();
-}
 
 /// Coarsening of the search grid (1 = full grid) that keeps the search fast and its index
 /// small: a few seconds and under 100 MB whatever the volume.
@@ -239,7 +228,7 @@ CenterlineResult CenterlineExtractor::extract(vtkImageData* lumen,
     if (count == 0 || distanceMm.size() != count)
         throw InputError("centerline: the distance field does not match the lumen grid");
     std::vector<uint8_t> copy;
-    const uint8_t* mask = maskBytes(lumen, copy);
+    const uint8_t* mask = maskBytes(lumen, copy, "centerline");
     const long long lumenVoxels = std::count_if(mask, mask + count, [](uint8_t v) { return v; });
     if (lumenVoxels == 0)
         throw NoColonError("no colon lumen: the lumen mask is empty");

@@ -3,6 +3,8 @@
 
 #include "wvc/study/DistanceField.h"
 
+#include "MaskBytes.h"
+
 #include "wvc/core/Error.h"
 
 #include <vtkDataArray.h>
@@ -250,22 +252,11 @@ Grid gridOf(vtkImageData* mask) {
     return g;
 }
 
-/// The mask as bytes: the array itself when it already is uint8, else a 0/1 copy.
-const uint8_t* maskBytes(vtkImageData* mask, std::vector<uint8_t>& copy) {
-    vtkDataArray* scalars = mask->GetPointData()->GetScalars();
-    if (auto* bytes = vtkUnsignedCharArray::SafeDownCast(scalars))
-        return bytes->GetPointer(0);
-    copy.resize(size_t(scalars->GetNumberOfTuples()));
-    for (vtkIdType v = 0; v < scalars->GetNumberOfTuples(); ++v)
-        copy[size_t(v)] = scalars->GetTuple1(v) != 0 ? 1 : 0;
-    return copy.data();
-}
-
 /// Squared distances in units of the smallest spacing squared, 0 outside the lumen.
 std::vector<float> squaredDistances(vtkImageData* mask, Grid& g, const Progress& progress,
                                     int threads) {
     std::vector<uint8_t> copy;
-    const uint8_t* bytes = maskBytes(mask, copy);
+    const uint8_t* bytes = maskBytes(mask, copy, "distance field");
     if (threads <= 0)
         threads = int(std::max(1u, std::thread::hardware_concurrency()));
     progress("distance", 0.0);
