@@ -62,7 +62,11 @@ WorkstationWindow::WorkstationWindow(QWidget* parent)
     resize(1280, 860);
 }
 
-WorkstationWindow::~WorkstationWindow() = default;
+WorkstationWindow::~WorkstationWindow() {
+    // Children (the serve panel, the exporter) outlive views_; they must not render it.
+    serve_->stopServing();
+    exporter_->resetFrameSource();
+}
 
 void WorkstationWindow::buildViews() {
     endoscopic_ = new SceneViewWidget(tr("Endoscopic"));
