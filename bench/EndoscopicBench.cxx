@@ -1,8 +1,10 @@
 /// @file EndoscopicBench.cxx
-/// @brief `wvc-bench endoscopic --study DIR [--frames N] [--cpu-frames M] [--save DIR]`: ms per
+/// @brief `wvc-bench endoscopic --study DIR [--frames N] [--cpu-frames M] [--save DIR]
+/// [--wvc-only]`: ms per
 /// endoscopic frame along a fly-through at 480x480 and 240x240, side by side in one run, for the
 /// wvc distance-field mapper with and without skipping, VTK's stock GPU ray caster and VTK's
 /// fixed-point CPU ray caster (all with the same transfer function and sample distance).
+/// `--wvc-only` leaves VTK's two mappers out (quick skipping measurements).
 
 #include "BenchRegistry.h"
 
@@ -34,8 +36,9 @@ namespace {
 struct EndoscopicBenchOptions {
     std::string studyDir;
     int frames = 20;
-    int cpuFrames = 5;   ///< the CPU mapper renders only this many of the frames
-    std::string saveDir; ///< --save DIR: each configuration's first frame as PNG
+    int cpuFrames = 5;    ///< the CPU mapper renders only this many of the frames
+    std::string saveDir;  ///< --save DIR: each configuration's first frame as PNG
+    bool wvcOnly = false; ///< --wvc-only: without VTK's mappers
 };
 
 /// @brief One measured configuration.
@@ -70,14 +73,17 @@ EndoscopicBenchOptions parseOptions(int argc, char** argv) {
             o.cpuFrames = count();
         else if (a == "--save")
             o.saveDir = value();
+        else if (a == "--wvc-only")
+            o.wvcOnly = true;
         else
             throw wvc::InputError("unknown option '" + a +
                                   "'; usage: wvc-bench endoscopic --study DIR [--frames N] "
-                                  "[--cpu-frames M] [--save DIR]");
+                                  "[--cpu-frames M] [--save DIR] [--wvc-only]");
     }
     if (o.studyDir.empty())
         throw wvc::InputError(
-            "usage: wvc-bench endoscopic --study DIR [--frames N] [--cpu-frames M] [--save DIR]");
+            "usage: wvc-bench endoscopic --study DIR [--frames N] [--cpu-frames M] [--save DIR] "
+            "[--wvc-only]");
     return o;
 }
 
@@ -196,7 +202,8 @@ std::vector<MapperRun> measureSide(const wvc::Study& study, const EndoscopicBenc
                                    int side) {
     std::vector<BenchView> views;
     for (Config c : {Config::WvcSkip, Config::WvcNoSkip, Config::VtkGpu, Config::VtkCpu})
-        views.push_back(makeView(study, c, side));
+        if (!o.wvcOnly || c == Config::WvcSkip || c == Config::WvcNoSkip)
+            views.push_back(makeView(study, c, side));
     const std::vector<int> path = flyThrough(int(study.path.size()), o.frames);
     for (auto& v : views) { // warm up: texture upload, shader compilation
         renderMs(v, path.front());
@@ -248,10 +255,12 @@ int runEndoscopicBench(int argc, char** argv) {
         for (const auto& r : runs)
             printRow(r);
         const double skip = runs[0].msPerFrame;
-        std::printf("  ratios at %dx%d: skipping gain %.2fx (no skip / skip), wvc vs VTK GPU "
-                    "%.2fx, wvc vs VTK CPU %.2fx\n",
-                    side, side, runs[1].msPerFrame / skip, runs[2].msPerFrame / skip,
-                    runs[3].msPerFrame / skip);
+        std::printf("  ratios at %dx%d: skipping gain %.2fx (no skip / skip)", side, side,
+                    runs[1].msPerFrame / skip);
+        if (runs.size() == 4)
+            std::printf(", wvc vs VTK GPU %.2fx, wvc vs VTK CPU %.2fx", runs[2].msPerFrame / skip,
+                        runs[3].msPerFrame / skip);
+        std::printf("\n");
     }
     return 0;
 }

@@ -1,5 +1,6 @@
 //VTK::System::Dec
 //VTK::Output::Dec
+//WVC::Gradient::Dec
 // Distance-field accelerated ray casting of the endoscopic view (paper section 6).
 // One ray per pixel from the near plane, clipped to the volume box (voxel index space).
 // Where the distance field says the wall is far, the ray jumps ahead by a safe whole number
@@ -35,7 +36,11 @@ uniform float u_diffuse;
 uniform float u_specular;
 uniform float u_specularPower;
 
+uniform float u_gradientUnit;    // HU per level of u_gradient
+uniform float u_gradientZero;    // the level of a zero difference
+
 uniform sampler3D u_ct;       // R16: (HU + 32768) / 65535, linear filtering
+uniform sampler3D u_gradient; // RGB10_A2: per-voxel central differences, linear filtering
 uniform sampler3D u_distance; // R8: voxels to the wall, nearest filtering (texelFetch)
 uniform sampler1D u_tf;       // RGBA transfer function over u_tfRange
 
@@ -61,9 +66,16 @@ float wallDistanceMm(vec3 index)
 
 vec3 shade(vec3 index, vec3 color, vec3 rayDir)
 {
+  // Central differences of the filtered CT. Filtering the per-voxel differences gives the same
+  // in one read; the mapper defines GRADIENT_TEXTURE where that texture fitted.
+#ifdef GRADIENT_TEXTURE
+  vec3 g = (texture(u_gradient, (index + 0.5) / u_dims).rgb * 1023.0 - u_gradientZero) *
+           u_gradientUnit;
+#else
   vec3 g = vec3(sampleHu(index + vec3(1.0, 0.0, 0.0)) - sampleHu(index - vec3(1.0, 0.0, 0.0)),
                 sampleHu(index + vec3(0.0, 1.0, 0.0)) - sampleHu(index - vec3(0.0, 1.0, 0.0)),
                 sampleHu(index + vec3(0.0, 0.0, 1.0)) - sampleHu(index - vec3(0.0, 0.0, 1.0)));
+#endif
   vec3 gw = u_indexGradToWorld * g;
   float len = length(gw);
   // Headlight: light and view both along -rayDir; two-sided, so the sign does not matter.
@@ -98,7 +110,9 @@ float sampleT()
   return g_tEnter + float(g_k) * u_step;
 }
 
-// Jump phase: distance-field reads only, while the wall is far enough.
+// Jump phase: distance-field reads only, while the wall is far enough. From a sample whose
+// safe reach is r >= 0 (the ball of radius r around it holds no sample that can be visible),
+// that sample and every one up to r ahead are skipped.
 void jumpWhileFar()
 {
   for (; g_budget > 0; --g_budget)
@@ -106,10 +120,10 @@ void jumpWhileFar()
     float t = sampleT();
     if (t > g_tExit)
       return;
-    float jump = wallDistanceMm(g_o + t * g_d) - u_skipMargin;
-    if (jump < u_step)
+    float reach = wallDistanceMm(g_o + t * g_d) - u_skipMargin;
+    if (reach < 0.0)
       return;
-    g_k += int(jump / u_step);
+    g_k += int(reach / u_step) + 1;
   }
 }
 
@@ -127,7 +141,7 @@ int fineSearch()
       return 1;
     g_k += 1;
     if (u_skipping != 0 && n % SKIP_RECHECK_STEPS == 0 &&
-        wallDistanceMm(p + u_step * g_d) - u_skipMargin >= u_step)
+        wallDistanceMm(p + u_step * g_d) - u_skipMargin >= 0.0)
       return 2;
   }
   return 0;

@@ -1,5 +1,6 @@
 #include "wvc/rendering/DistanceFieldRayCastMapper.h"
 
+#include "CtGradientTexels.h"
 #include "RayCastGeometry.h"
 #include "RayCastTextures.h"
 #include "raycast_fs.h"
@@ -18,6 +19,8 @@
 #include <vtk_glew.h>
 
 #include <glm/gtc/type_ptr.hpp>
+
+#include <string>
 
 namespace wvc {
 
@@ -51,6 +54,7 @@ vtkImageData* DistanceFieldRayCastMapper::GetDistanceField() const {
 void DistanceFieldRayCastMapper::PrintSelf(ostream& os, vtkIndent indent) {
     Superclass::PrintSelf(os, indent);
     os << indent << "Skipping: " << (Skipping ? "on" : "off") << "\n";
+    os << indent << "GradientTexture: " << (GradientTexture ? "on" : "off") << "\n";
     os << indent << "StepFraction: " << StepFraction << "\n";
     os << indent << "DistanceField: " << static_cast<void*>(DistanceField) << "\n";
 }
@@ -72,8 +76,8 @@ bool DistanceFieldRayCastMapper::updateTextures(vtkOpenGLRenderWindow* window, v
         vtkErrorMacro("the volume has no property");
         return false;
     }
-    bool ok =
-        textures_->updateCt(window, ct) && textures_->updateTransferFunction(window, property);
+    bool ok = textures_->updateCt(window, ct, GradientTexture) &&
+              textures_->updateTransferFunction(window, property);
     if (!ok) {
         vtkErrorMacro("cannot render: " << textures_->error());
         return false;
@@ -89,16 +93,28 @@ bool DistanceFieldRayCastMapper::readyProgram(vtkOpenGLRenderWindow* window) {
     if (programFailed_)
         return false;
     vtkOpenGLShaderCache* cache = window->GetShaderCache();
+    if (quad_ && quadHasGradient_ != textures_->hasGradient()) {
+        quad_->ReleaseGraphicsResources(window);
+        delete quad_;
+        quad_ = nullptr;
+    }
     if (!quad_) {
+        // The gradient source is chosen at compile time: a uniform branch costs llvmpipe both.
+        quadHasGradient_ = textures_->hasGradient();
+        std::string fragment = raycast_fs;
+        const std::string marker = "//WVC::Gradient::Dec";
+        const size_t at = fragment.find(marker);
+        if (at != std::string::npos && quadHasGradient_)
+            fragment.replace(at, marker.size(), "#define GRADIENT_TEXTURE");
         // Compile through the cache first: the quad helper assumes a working program.
-        vtkShaderProgram* program = cache->ReadyShaderProgram(raycast_vs, raycast_fs, "");
+        vtkShaderProgram* program = cache->ReadyShaderProgram(raycast_vs, fragment.c_str(), "");
         if (!program || !program->GetCompiled()) {
             vtkErrorMacro("the ray-casting shaders failed to compile or link"
                           << (program ? ": " + program->GetError() : std::string()));
             programFailed_ = true;
             return false;
         }
-        quad_ = new vtkOpenGLQuadHelper(window, raycast_vs, raycast_fs, "");
+        quad_ = new vtkOpenGLQuadHelper(window, raycast_vs, fragment.c_str(), "");
         quadWindow_ = window;
     }
     if (!quad_->Program || !cache->ReadyShaderProgram(quad_->Program)) {
@@ -130,6 +146,8 @@ void DistanceFieldRayCastMapper::setUniforms(vtkRenderer* renderer, vtkVolume* v
     const float dims[3] = {float(g.dims.x), float(g.dims.y), float(g.dims.z)};
     p->SetUniform3f("u_dims", dims);
     p->SetUniformf("u_step", float(g.stepMm));
+    p->SetUniformf("u_gradientUnit", float(CtGradientTexels::kUnitHu));
+    p->SetUniformf("u_gradientZero", float(CtGradientTexels::kZeroLevel));
     const bool skip = Skipping && textures_->hasDistance();
     p->SetUniformi("u_skipping", skip ? 1 : 0);
     p->SetUniformf("u_skipUnit", float(g.minSpacingMm));
@@ -169,6 +187,8 @@ void DistanceFieldRayCastMapper::drawQuad(vtkOpenGLRenderWindow* window) {
     textures_->activate();
     vtkShaderProgram* p = quad_->Program;
     p->SetUniformi("u_ct", textures_->ctUnit());
+    p->SetUniformi("u_gradient",
+                   textures_->hasGradient() ? textures_->gradientUnit() : textures_->ctUnit());
     // Without a distance field the sampler still needs a 3D texture unit; it is never read.
     const int distanceUnit =
         textures_->hasDistance() ? textures_->distanceUnit() : textures_->ctUnit();

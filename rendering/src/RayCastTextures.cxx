@@ -1,5 +1,7 @@
 #include "RayCastTextures.h"
 
+#include "CtGradientTexels.h"
+
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -70,13 +72,13 @@ double leadingTransparentHu(const std::vector<float>& alpha, const std::array<do
 RayCastTextures::RayCastTextures() = default;
 RayCastTextures::~RayCastTextures() = default;
 
-bool RayCastTextures::updateCt(vtkOpenGLRenderWindow* window, vtkImageData* ct) {
+bool RayCastTextures::updateCt(vtkOpenGLRenderWindow* window, vtkImageData* ct, bool withGradient) {
     vtkDataArray* scalars = ct ? ct->GetPointData()->GetScalars() : nullptr;
     if (!scalars) {
         error_ = "the input has no scalars";
         return false;
     }
-    if (ct_ && !isNewer(ct, ctSource_, ctTime_))
+    if (ct_ && !isNewer(ct, ctSource_, ctTime_) && withGradient == ctWithGradient_)
         return true;
     int dims[3];
     ct->GetDimensions(dims);
@@ -85,6 +87,12 @@ bool RayCastTextures::updateCt(vtkOpenGLRenderWindow* window, vtkImageData* ct) 
         return false;
     }
     std::vector<unsigned short> texels = ctTexels(scalars);
+    if (gradient_)
+        gradient_->ReleaseGraphicsResources(window);
+    gradient_ = nullptr;
+    if (withGradient)
+        updateGradient(window, texels, dims);
+    ctWithGradient_ = withGradient;
     if (ct_)
         ct_->ReleaseGraphicsResources(window);
     ct_ = newTexture(window, true);
@@ -100,6 +108,21 @@ bool RayCastTextures::updateCt(vtkOpenGLRenderWindow* window, vtkImageData* ct) 
     ctSource_ = ct;
     ctTime_.Modified();
     transferSource_ = nullptr; // the transfer range follows the CT range
+    return true;
+}
+
+bool RayCastTextures::updateGradient(vtkOpenGLRenderWindow* window,
+                                     const std::vector<unsigned short>& texels, const int dims[3]) {
+    std::vector<std::uint32_t> packed = CtGradientTexels::compute(texels, dims);
+    gradient_ = newTexture(window, true);
+    gradient_->SetDataType(GL_UNSIGNED_INT_2_10_10_10_REV);
+    gradient_->SetInternalFormat(GL_RGB10_A2);
+    gradient_->SetFormat(GL_RGBA);
+    if (!gradient_->Create3DFromRaw(dims[0], dims[1], dims[2], 4, VTK_UNSIGNED_INT,
+                                    packed.data())) {
+        gradient_ = nullptr; // the shader takes the six CT reads instead
+        return false;
+    }
     return true;
 }
 
@@ -181,19 +204,22 @@ bool RayCastTextures::updateTransferFunction(vtkOpenGLRenderWindow* window,
 }
 
 void RayCastTextures::activate() {
-    for (vtkTextureObject* t : {ct_.Get(), distance_.Get(), transfer_.Get()})
+    for (vtkTextureObject* t : {ct_.Get(), gradient_.Get(), distance_.Get(), transfer_.Get()})
         if (t)
             t->Activate();
 }
 
 void RayCastTextures::deactivate() {
-    for (vtkTextureObject* t : {ct_.Get(), distance_.Get(), transfer_.Get()})
+    for (vtkTextureObject* t : {ct_.Get(), gradient_.Get(), distance_.Get(), transfer_.Get()})
         if (t)
             t->Deactivate();
 }
 
 int RayCastTextures::ctUnit() const {
     return ct_ ? ct_->GetTextureUnit() : -1;
+}
+int RayCastTextures::gradientUnit() const {
+    return gradient_ ? gradient_->GetTextureUnit() : -1;
 }
 int RayCastTextures::distanceUnit() const {
     return distance_ ? distance_->GetTextureUnit() : -1;
@@ -203,10 +229,10 @@ int RayCastTextures::transferUnit() const {
 }
 
 void RayCastTextures::release(vtkWindow* window) {
-    for (vtkTextureObject* t : {ct_.Get(), distance_.Get(), transfer_.Get()})
+    for (vtkTextureObject* t : {ct_.Get(), gradient_.Get(), distance_.Get(), transfer_.Get()})
         if (t)
             t->ReleaseGraphicsResources(window);
-    ct_ = distance_ = transfer_ = nullptr;
+    ct_ = gradient_ = distance_ = transfer_ = nullptr;
     ctSource_ = distanceSource_ = nullptr;
     transferSource_ = nullptr;
 }

@@ -1,12 +1,13 @@
 #pragma once
 /// @file RayCastTextures.h
-/// @brief The three textures of the distance-field ray caster (private to wvc_rendering).
+/// @brief The four textures of the distance-field ray caster (private to wvc_rendering).
 
 #include <vtkSmartPointer.h>
 #include <vtkTimeStamp.h>
 
 #include <array>
 #include <string>
+#include <vector>
 
 class vtkImageData;
 class vtkOpenGLRenderWindow;
@@ -16,11 +17,13 @@ class vtkWindow;
 
 namespace wvc {
 
-/// @brief Owns and uploads the CT, distance-field and transfer-function textures; each is
-/// re-uploaded only when its source changed (new object or newer modification time).
+/// @brief Owns and uploads the CT, CT-gradient, distance-field and transfer-function textures;
+/// each is re-uploaded only when its source changed (new object or newer modification time).
 ///
-/// CT: R16, (HU + 32768) / 65535, linear filtering. Distance field: R8, nearest filtering.
-/// Transfer function: 1D RGBA32F, kTransferSize texels over the CT's scalar range.
+/// CT: R16, (HU + 32768) / 65535, linear filtering. CT gradient: RGB10_A2 central differences
+/// (CtGradientTexels), linear filtering, made with the CT where it fits. Distance field: R8,
+/// nearest filtering. Transfer function: 1D RGBA32F, kTransferSize texels over the CT's scalar
+/// range.
 class RayCastTextures {
 public:
     static constexpr int kTransferSize = 4096;
@@ -31,12 +34,15 @@ public:
     RayCastTextures& operator=(const RayCastTextures&) = delete;
 
     /// Each update returns false and fills error() when the source cannot be used.
-    bool updateCt(vtkOpenGLRenderWindow* window, vtkImageData* ct);
+    /// `withGradient`: also make the gradient texture (re-uploads when this changes).
+    bool updateCt(vtkOpenGLRenderWindow* window, vtkImageData* ct, bool withGradient);
     /// `field` may be null (no skipping); it must share the CT's dimensions.
     bool updateDistance(vtkOpenGLRenderWindow* window, vtkImageData* field, vtkImageData* ct);
     bool updateTransferFunction(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property);
 
     bool hasDistance() const { return distance_ != nullptr; }
+    /// False where the gradient texture did not fit (the shader then differences the CT).
+    bool hasGradient() const { return gradient_ != nullptr; }
     std::array<double, 2> transferRange() const { return transferRange_; }
     /// The highest HU of the transfer function's leading run of zero opacity: every sample
     /// at or below it classifies as fully transparent.
@@ -47,17 +53,24 @@ public:
     void activate();
     void deactivate();
     int ctUnit() const;
+    int gradientUnit() const;
     int distanceUnit() const;
     int transferUnit() const;
 
     void release(vtkWindow* window);
 
 private:
+    /// False (and no gradient texture) where it cannot be created; not an error.
+    bool updateGradient(vtkOpenGLRenderWindow* window, const std::vector<unsigned short>& texels,
+                        const int dims[3]);
+
     vtkSmartPointer<vtkTextureObject> ct_;
+    vtkSmartPointer<vtkTextureObject> gradient_;
     vtkSmartPointer<vtkTextureObject> distance_;
     vtkSmartPointer<vtkTextureObject> transfer_;
     // What was uploaded last (pointer identity + modification time).
     vtkImageData* ctSource_ = nullptr;
+    bool ctWithGradient_ = false;
     vtkImageData* distanceSource_ = nullptr;
     vtkVolumeProperty* transferSource_ = nullptr;
     vtkTimeStamp ctTime_, distanceTime_, transferTime_;

@@ -24,3 +24,8 @@ if(TARGET wvc-phantom AND TARGET wvc-prepare)
     ENVIRONMENT "WVC_MAPPER_PHANTOM_STUDY=${MAPPER_PHANTOM_DIR}/study")
   set_tests_properties(test_mapper_phantom PROPERTIES FIXTURES_REQUIRED mapper_phantom_study)
 endif()
+
+# The CT gradient texture's packed central differences (a private class of wvc_rendering).
+wvc_add_test(NAME test_ct_gradient_texels LABEL unit
+  SOURCES test_ct_gradient_texels.cxx LIBS wvc_rendering GTest::gtest_main)
+target_include_directories(test_ct_gradient_texels PRIVATE ${PROJECT_SOURCE_DIR}/rendering/src)

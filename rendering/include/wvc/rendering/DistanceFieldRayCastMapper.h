@@ -19,8 +19,8 @@ namespace wvc {
 class RayCastTextures;
 
 /// @brief A vtkVolumeMapper that ray casts its input CT (VTK_SHORT HU) in one full-viewport
-/// pass with its own GLSL, three textures (CT, distance field, transfer function from the
-/// volume property) and distance-field skipping through the colon lumen.
+/// pass with its own GLSL, four textures (CT, its central differences, distance field, transfer
+/// function from the volume property) and distance-field skipping through the colon lumen.
 ///
 /// Rays start at the camera's near plane and are clipped to the volume box (prop matrix,
 /// origin and spacing honoured). Where the distance field (SetDistanceField: VTK_UNSIGNED_CHAR
@@ -48,6 +48,14 @@ public:
     vtkGetMacro(Skipping, bool);
     vtkBooleanMacro(Skipping, bool);
 
+    /// Shading gradients from a precomputed texture of the CT's central differences (default:
+    /// one texture read per shaded sample instead of six, same gradient up to 2 HU; 4 bytes
+    /// per voxel of GPU memory) or differenced on the fly. Where the texture does not fit, on
+    /// the fly regardless.
+    vtkSetMacro(GradientTexture, bool);
+    vtkGetMacro(GradientTexture, bool);
+    vtkBooleanMacro(GradientTexture, bool);
+
     /// Sample distance as a fraction of the smallest voxel edge (default 0.5).
     vtkSetClampMacro(StepFraction, double, 0.05, 2.0);
     vtkGetMacro(StepFraction, double);
@@ -71,11 +79,13 @@ private:
     void drawQuad(vtkOpenGLRenderWindow* window);
 
     bool Skipping = true;
+    bool GradientTexture = true;
     double StepFraction = 0.5;
     vtkImageData* DistanceField = nullptr; // reference counted by hand (vtkSetObject style)
     std::unique_ptr<RayCastTextures> textures_;
     vtkOpenGLQuadHelper* quad_ = nullptr;
     vtkOpenGLRenderWindow* quadWindow_ = nullptr; // the context quad_ belongs to
+    bool quadHasGradient_ = false;                // quad_'s program reads the gradient texture
     bool programFailed_ = false;
 };
 
