@@ -7,6 +7,7 @@
 
 #include "wvc/rendering/StudyFrameSource.h"
 
+#include <algorithm>
 #include <iostream>
 #include <random>
 
@@ -43,14 +44,6 @@ nlohmann::json dragRun(PaperHarness& h, FrameSize size, ViewType view, int repea
             {"fps", r.fps()}};
 }
 
-template <class Fn> double fpsOf(int repeats, Fn fn) {
-    const double t0 = paperNowS();
-    for (int i = 0; i < repeats; ++i)
-        fn(i);
-    const double s = paperNowS() - t0;
-    return s > 0 ? repeats / s : 0.0;
-}
-
 } // namespace
 
 nlohmann::json runDragExperiment(PaperHarness& h, const PaperOptions& o) {
@@ -85,15 +78,28 @@ nlohmann::json runRenderExperiment(PaperHarness& h, const PaperOptions& o) {
             const int repeats = v == ViewType::Endoscopic ? o.renderRepeats : 1;
             for (int side : {240, 480}) {
                 nlohmann::json row{{"view", viewTypeName(v)}, {"side", side}};
-                for (bool skipping : {true, false}) {
+                NavigationState s;
+                for (bool skipping : {true, false}) { // warm up (textures, shaders)
                     study->setSkipping(skipping);
-                    NavigationState s;
-                    study->renderView(s, v, side, side); // warm up (textures, shaders)
-                    row[skipping ? "fps_with_df" : "fps_without_df"] = fpsOf(repeats, [&](int i) {
-                        s.cameraIndex = (i + 1) * (count - 1) / (repeats + 1);
-                        study->renderView(s, v, side, side);
-                    });
+                    study->renderView(s, v, side, side);
                 }
+                // With and without in turn, first one then the other first, so that load slows
+                // both alike; each at its own position (neighbours), as the slice views keep
+                // the last image of a position.
+                double seconds[2] = {0.0, 0.0};
+                for (int i = 0; i < repeats; ++i) {
+                    for (int turn = 0; turn < 2; ++turn) {
+                        const int mode = (i + turn) % 2;
+                        s.cameraIndex =
+                            std::min(count - 1, (i + 1) * (count - 1) / (repeats + 1) + mode);
+                        study->setSkipping(mode == 0);
+                        const double t0 = paperNowS();
+                        study->renderView(s, v, side, side);
+                        seconds[mode] += paperNowS() - t0;
+                    }
+                }
+                row["fps_with_df"] = seconds[0] > 0 ? repeats / seconds[0] : 0.0;
+                row["fps_without_df"] = seconds[1] > 0 ? repeats / seconds[1] : 0.0;
                 study->setSkipping(true);
                 row["speedup"] =
                     row["fps_without_df"].get<double>() > 0

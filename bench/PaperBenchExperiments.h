@@ -21,7 +21,7 @@ struct PaperOptions {
     int samples = 8;     ///< cached positions along the centerline
     int liveFrames = 10; ///< frames per live-rendering run
     int dragRepeats = 5; ///< repetitions of the ten pen events
-    int renderRepeats = 3;
+    int renderRepeats = 8;
 };
 
 /// Fig. 8: per codec render/encode/transfer/decode/display ms, bytes and PSNR (RGB565).

@@ -48,6 +48,7 @@ vtkSmartPointer<vtkActor> makeCenterlineActor(vtkPolyData* line) {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     if (line)
         mapper->SetInputData(line);
+    mapper->ScalarVisibilityOff(); // the path's radius array must not colour it
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(0.1, 1.0, 0.2);

@@ -85,7 +85,10 @@ void RemoteSession::requestSeries() {
     if (!seq)
         return;
     playRequested_ += n;
-    plays_[seq] = PlayRequest{n, 0, false, 0, now, false};
+    PlayRequest request;
+    request.requested = n;
+    request.sentAtS = now;
+    plays_[seq] = request;
 }
 
 void RemoteSession::pause() {
@@ -189,6 +192,9 @@ void RemoteSession::onFrameReceived(std::shared_ptr<Frame> frame) {
         ++stats_.framesDropped;
         return;
     }
+    auto play = plays_.find(frame->commandSeq);
+    if (play != plays_.end() && play->second.received++ == 0)
+        maybeContinuePlaying(); // pipelined: the next series may queue behind this one now
     ++decodesInFlight_;
     decoder_->submit(std::move(frame), [this](DecodedFramePtr d) { onDecoded(std::move(d)); });
 }
@@ -258,8 +264,11 @@ void RemoteSession::maybeContinuePlaying() {
                                                                       : std::next(it);
     if (!playing_)
         return;
-    const bool pipelinedReady = settings_.pipelined && !plays_.empty() &&
-                                plays_.rbegin()->second.done && plays_.size() == 1;
+    // Pipelined: one series queued behind the one being rendered, so the server never waits
+    // for a request; the paper's client asks only once everything has been shown.
+    const bool pipelinedReady =
+        settings_.pipelined && plays_.size() == 1 &&
+        (plays_.begin()->second.done || plays_.begin()->second.received > 0);
     if (plays_.empty() || pipelinedReady)
         requestSeries();
 }

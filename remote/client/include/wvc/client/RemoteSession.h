@@ -23,8 +23,8 @@ class FrameDecoder;
 
 /// @brief Drives one viewer session. All calls and signals on the creating thread.
 /// play() asks for a series of frames and, when the series has been shown (or, pipelined,
-/// when it has arrived), for the next, until pause(), the end of the centerline or the frame
-/// budget. pause() drops the frames not shown yet and tells the server which frame is on
+/// when its first frame has arrived), for the next, until pause(), the end of the centerline or the
+/// frame budget. pause() drops the frames not shown yet and tells the server which frame is on
 /// screen, so the server rolls back to it.
 class RemoteSession : public QObject {
     Q_OBJECT
@@ -97,6 +97,7 @@ private:
     struct PlayRequest {
         int requested = 0;
         int shown = 0;
+        int received = 0;
         bool done = false;
         int sent = 0; ///< from its CommandDone
         double sentAtS = 0;

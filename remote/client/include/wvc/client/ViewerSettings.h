@@ -40,8 +40,9 @@ struct ViewerSettings {
     int keepAliveMs = 15000;
     /// Minimum time between two displayed frames (0: show each as soon as it is decoded).
     int displayIntervalMs = 0;
-    /// Ask for the next series as soon as the current one has arrived (pipelined), instead of
-    /// after it has been shown (the paper's client).
+    /// Ask for the next series as soon as the first frame of the current one has arrived
+    /// (pipelined: the server renders the next one right after), instead of after it has been
+    /// shown (the paper's client).
     bool pipelined = false;
 };
 
