@@ -1,6 +1,6 @@
 # wvc_phantom: synthetic CT colonography phantoms with ground truth, and voxelization of a
 # real colon surface into a phantom CT. Uses core and VTK (data model, imaging, NIfTI IO,
-# polydata-to-stencil); it does not need wvc_study.
+# polydata-to-stencil, vtk-dicom for the DICOM series); it does not need wvc_study.
 file(GLOB WVC_PHANTOM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cxx)
 if(WVC_PHANTOM_SOURCES)
   add_library(wvc_phantom STATIC ${WVC_PHANTOM_SOURCES})
@@ -10,5 +10,5 @@ if(WVC_PHANTOM_SOURCES)
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
     VTK::ImagingCore VTK::ImagingStencil VTK::IOImage VTK::IOLegacy
     VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling
-    PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads)
+    PRIVATE VTK::DICOM nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads)
 endif()

@@ -1,6 +1,6 @@
 /// @file main.cxx
 /// @brief wvc-phantom: writes a synthetic CT colonography phantom (NIfTI), its true lumen
-/// mask and its ground truth JSON.
+/// mask and its ground truth JSON, and/or the CT as a DICOM series folder.
 
 #include "wvc/core/Error.h"
 #include "wvc/phantom/Phantom.h"
@@ -16,10 +16,12 @@
 
 namespace {
 
-const char* const kUsage = "usage: wvc-phantom -o CT.nii.gz [--size full|medium|small] [--seed N]";
+const char* const kUsage = "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR] "
+                           "[--size full|medium|small] [--seed N]";
 
 struct Arguments {
     std::string output;
+    std::string dicomFolder;
     wvc::PhantomOptions options;
     bool help = false;
 };
@@ -50,6 +52,8 @@ Arguments parseArguments(int argc, char** argv) {
             a.help = true;
         else if (arg == "-o" || arg == "--output")
             a.output = value();
+        else if (arg == "--dicom")
+            a.dicomFolder = value();
         else if (arg == "--size")
             a.options.size = wvc::parsePhantomSize(value());
         else if (arg == "--seed")
@@ -57,8 +61,10 @@ Arguments parseArguments(int argc, char** argv) {
         else
             throw wvc::InputError("unknown argument '" + arg + "' (" + kUsage + ")");
     }
-    if (!a.help && a.output.empty())
+    if (!a.help && a.output.empty() && a.dicomFolder.empty())
         throw wvc::InputError(std::string("no output given (") + kUsage + ")");
+    while (a.dicomFolder.size() > 1 && a.dicomFolder.back() == '/')
+        a.dicomFolder.pop_back();
     return a;
 }
 
@@ -73,33 +79,62 @@ void checkOutputFolder(const std::string& output) {
         throw wvc::IoError("cannot write " + output + ": folder " + dir + " is not writable");
 }
 
+void checkDicomFolder(const std::string& folder) {
+    struct stat st;
+    if (::stat(folder.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+        throw wvc::IoError("cannot write the DICOM series: " + folder + " is a file");
+    checkOutputFolder(folder);
+}
+
+void reportNifti(const wvc::Phantom& phantom, const std::string& output, double seconds) {
+    const auto& t = phantom.truth;
+    std::printf("wrote %s (%s phantom, seed %u, %dx%dx%d at %.1fx%.1fx%.1f mm, %.1f s to "
+                "write)\n",
+                output.c_str(), t.size.c_str(), t.seed, t.dims[0], t.dims[1], t.dims[2],
+                t.spacingMm[0], t.spacingMm[1], t.spacingMm[2], seconds);
+    std::printf("wrote %s (%zu centerline points, %zu polyps, %lld lumen voxels)\n",
+                wvc::phantomTruthPath(output).c_str(), t.centerlineMm.size(), t.polyps.size(),
+                t.lumenVoxels);
+    const std::string truth = wvc::phantomTruthPath(output);
+    const std::string stem = truth.substr(0, truth.size() - std::string(".truth.json").size());
+    std::printf("wrote %s.lumen.nii.gz (true lumen mask)\n", stem.c_str());
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 int run(int argc, char** argv) {
     const Arguments args = parseArguments(argc, argv);
     if (args.help) {
         std::cout << kUsage << "\n";
         return 0;
     }
-    if (!endsWith(args.output, ".nii") && !endsWith(args.output, ".nii.gz"))
-        throw wvc::InputError("output must end in .nii.gz or .nii: " + args.output);
-    checkOutputFolder(args.output);
-    const auto t0 = std::chrono::steady_clock::now();
+    if (!args.output.empty()) {
+        if (!endsWith(args.output, ".nii") && !endsWith(args.output, ".nii.gz"))
+            throw wvc::InputError("output must end in .nii.gz or .nii: " + args.output);
+        checkOutputFolder(args.output);
+    }
+    if (!args.dicomFolder.empty())
+        checkDicomFolder(args.dicomFolder);
+    auto t0 = std::chrono::steady_clock::now();
     const wvc::Phantom phantom = wvc::generatePhantom(args.options);
-    const auto t1 = std::chrono::steady_clock::now();
-    wvc::writePhantom(phantom, args.output);
-    const auto t2 = std::chrono::steady_clock::now();
-    const auto& t = phantom.truth;
-    const double gen = std::chrono::duration<double>(t1 - t0).count();
-    const double write = std::chrono::duration<double>(t2 - t1).count();
-    std::printf("wrote %s (%s phantom, seed %u, %dx%dx%d at %.1fx%.1fx%.1f mm, %.1f s + %.1f s "
-                "to write)\n",
-                args.output.c_str(), t.size.c_str(), t.seed, t.dims[0], t.dims[1], t.dims[2],
-                t.spacingMm[0], t.spacingMm[1], t.spacingMm[2], gen, write);
-    std::printf("wrote %s (%zu centerline points, %zu polyps, %lld lumen voxels)\n",
-                wvc::phantomTruthPath(args.output).c_str(), t.centerlineMm.size(), t.polyps.size(),
-                t.lumenVoxels);
-    const std::string truth = wvc::phantomTruthPath(args.output);
-    const std::string stem = truth.substr(0, truth.size() - std::string(".truth.json").size());
-    std::printf("wrote %s.lumen.nii.gz (true lumen mask)\n", stem.c_str());
+    std::printf("generated the %s phantom in %.1f s\n", phantom.truth.size.c_str(),
+                secondsSince(t0));
+    if (!args.output.empty()) {
+        t0 = std::chrono::steady_clock::now();
+        wvc::writePhantom(phantom, args.output);
+        reportNifti(phantom, args.output, secondsSince(t0));
+    }
+    if (!args.dicomFolder.empty()) {
+        t0 = std::chrono::steady_clock::now();
+        wvc::writePhantomDicom(phantom, args.dicomFolder);
+        const auto& t = phantom.truth;
+        std::printf("wrote %s (DICOM CT series, %d slices of %dx%d at %.1fx%.1f mm, %.1f mm "
+                    "apart, %.1f s)\n",
+                    args.dicomFolder.c_str(), t.dims[2], t.dims[0], t.dims[1], t.spacingMm[0],
+                    t.spacingMm[1], t.spacingMm[2], secondsSince(t0));
+    }
     return 0;
 }
 

@@ -12,7 +12,8 @@ add_library(wvc_server STATIC
   src/RenderWorker.cxx
   src/StreamServer.cxx
   src/StreamServerCore.cxx
-  src/StreamServerSessions.cxx)
+  src/StreamServerSessions.cxx
+  src/ViewerTraffic.cxx)
 target_include_directories(wvc_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(wvc_server PUBLIC wvc_protocol wvc_core Qt5::Core Qt5::Network

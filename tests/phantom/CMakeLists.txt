@@ -13,3 +13,12 @@ endif()
 wvc_add_test(NAME test_phantom_voxelize LABEL unit TIMEOUT 120
   SOURCES test_phantom_voxelize.cxx
   LIBS wvc_phantom VTK::FiltersSources nlohmann_json::nlohmann_json GTest::gtest_main)
+# The phantom as a DICOM CT series, read back through the study's volume reader.
+if(TARGET wvc_study)
+  wvc_add_test(NAME test_phantom_dicom LABEL unit TIMEOUT 120
+    SOURCES test_phantom_dicom.cxx
+    LIBS wvc_phantom wvc_study GTest::gtest_main)
+  if(TARGET wvc-phantom)
+    add_dependencies(test_phantom_dicom wvc-phantom)
+  endif()
+endif()

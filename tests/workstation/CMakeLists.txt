@@ -9,3 +9,6 @@ set_tests_properties(test_workstation PROPERTIES FIXTURES_REQUIRED small_study)
 if(TARGET wvc-client)
   add_dependencies(test_workstation wvc-client)
 endif()
+if(TARGET wvc-phantom) # the DICOM folder a new user opens first
+  add_dependencies(test_workstation wvc-phantom)
+endif()

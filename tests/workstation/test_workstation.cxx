@@ -2,7 +2,9 @@
 /// headless handheld client, and a screenshot against a baseline.
 
 #include "wvc/codecs/ImageQuality.h"
+#include "wvc/rendering/ColonTransferFunction.h"
 #include "wvc/rendering/EndoscopicScene.h"
+#include "wvc/rendering/TransferFunctionPreset.h"
 #include "wvc/study/StudyFolder.h"
 #include "wvc/widgets/QtImageConversion.h"
 #include "wvc/workstation/NavigationController.h"
@@ -13,20 +15,28 @@
 #include "wvc/workstation/StudyViews.h"
 #include "wvc/workstation/WorkstationWindow.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QSurfaceFormat>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
+#include <vtkPiecewiseFunction.h>
 #include <vtkRenderer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
 
 #include <cmath>
 
@@ -41,6 +51,27 @@ double distanceMm(const double* a, const std::array<double, 3>& b) {
 }
 } // namespace
 
+/// @brief Looks at the preparation progress dialog when it shows.
+class ProgressWatcher : public QObject {
+public:
+    bool shown = false;
+    bool enterSafe = true; ///< no button of the dialog is the default for Enter
+    QString label;
+
+protected:
+    bool eventFilter(QObject* object, QEvent* event) override {
+        auto* dialog = qobject_cast<QProgressDialog*>(object);
+        if (dialog && event->type() == QEvent::Show &&
+            dialog->objectName() == "preparationProgress") {
+            shown = true;
+            label = dialog->labelText();
+            for (QPushButton* b : dialog->findChildren<QPushButton*>())
+                enterSafe = enterSafe && !b->isDefault() && !b->autoDefault();
+        }
+        return false;
+    }
+};
+
 /// @brief One window for the whole sequence of user steps, in order.
 class WorkstationTest : public QObject {
     Q_OBJECT
@@ -51,11 +82,40 @@ private slots:
     void initTestCase() {
         QVERIFY2(StudyFolder::exists(gStudyDir.toStdString()),
                  qPrintable("no study at " + gStudyDir));
-        QSettings().setValue("serve/port", 0); // any free port: tests may run in parallel
+        QSettings().setValue("serve/port", 0);         // any free port: tests may run in parallel
+        QSettings().setValue("serve/codec", "viewer"); // what an earlier run left is not used
+        QSettings().setValue("serve/frameSize", "viewer");
+        QSettings().setValue("transferFunction", "colon-wall");
         window_ = new WorkstationWindow;
         window_->resize(1280, 860);
         window_->show();
         QVERIFY(QTest::qWaitForWindowExposed(window_));
+    }
+
+    void preparesADicomFolderWithProgressPerStage() {
+        // A new user's first step: a DICOM series (the phantom written by wvc-phantom).
+        const QString dicom = scratch_.filePath("scan-dicom");
+        QProcess phantom;
+        phantom.start(qEnvironmentVariable("WVC_BIN_DIR") + "/wvc-phantom",
+                      {"--dicom", dicom, "--size", "small", "--seed", "4"});
+        QVERIFY(phantom.waitForFinished(60000));
+        QCOMPARE(phantom.exitCode(), 0);
+        QVERIFY(window_->findChild<QWidget*>("welcome")->isVisible());
+        ProgressWatcher watcher;
+        qApp->installEventFilter(&watcher);
+        QSignalSpy opened(window_, &WorkstationWindow::studyOpened);
+        window_->openPath(dicom);
+        QVERIFY(opened.wait(60000));
+        qApp->removeEventFilter(&watcher);
+        QCOMPARE(opened.at(0).at(0).toString(), dicom + ".wvc-study");
+        QVERIFY(QFileInfo(dicom + ".wvc-study").isDir());
+        QVERIFY2(watcher.shown, "the progress dialog showed");
+        QVERIFY2(watcher.label.contains("Stage ") && watcher.label.contains(" of 5: "),
+                 qPrintable(watcher.label));
+        QVERIFY2(watcher.enterSafe, "Enter must not press the progress dialog's Cancel");
+        QVERIFY(!window_->findChild<QWidget*>("welcome")->isVisible());
+        QCOMPARE(window_->views()->study().info.dims[2], 90);
+        QVERIFY(window_->navigation()->cameraCount() > 100);
     }
 
     void opensTheStudyFolder() {
@@ -156,24 +216,97 @@ private slots:
         QCOMPARE(QFileInfo(seq + "/frame_00020.png").lastModified(), before);
     }
 
+    void endoscopicLookChangesLiveAndPersists() {
+        window_->navigation()->jumpTo(30);
+        window_->endoscopicWidget()->renderNow();
+        const QImage colonWall = window_->endoscopicWidget()->grabFramebuffer();
+        const QImage composedWall =
+            window_->exporter()->composedFrame(FrameSize::Half, ViewType::Endoscopic, false);
+        auto* translucent = window_->findChild<QAction*>("look-translucent");
+        QVERIFY(translucent);
+        translucent->trigger();
+        QCOMPARE(window_->transferFunctionPreset(), TransferFunctionPreset::Translucent);
+        QCOMPARE(QSettings().value("transferFunction").toString(), QString("translucent"));
+        QVERIFY(translucent->isChecked());
+        const QImage seeThrough = window_->endoscopicWidget()->grabFramebuffer();
+        QVERIFY2(wvc::psnr(toRgbImage(colonWall), toRgbImage(seeThrough)) < 30.0,
+                 "the translucent look changes the endoscopic view");
+        const QImage composedThrough =
+            window_->exporter()->composedFrame(FrameSize::Half, ViewType::Endoscopic, false);
+        QVERIFY2(composedThrough != composedWall, "and the composed frame viewers get");
+        {
+            WorkstationWindow restarted; // a new start restores the look
+            QCOMPARE(restarted.transferFunctionPreset(), TransferFunctionPreset::Translucent);
+        }
+        for (int i = 0; i < kTransferFunctionPresetCount; ++i) {
+            const auto preset = static_cast<TransferFunctionPreset>(i);
+            QVERIFY(parseTransferFunctionPreset(transferFunctionPresetName(preset)) == preset);
+            window_->setTransferFunctionPreset(preset);
+            vtkPiecewiseFunction* opacity =
+                window_->views()->endoscopic().volume()->GetProperty()->GetScalarOpacity();
+            for (double hu = -1024.0; hu <= ColonTransferFunction::kTransparentBelowHu; hu += 8.0)
+                QVERIFY2(opacity->GetValue(hu) == 0.0,
+                         qPrintable(QString("%1 is not transparent at %2 HU")
+                                        .arg(transferFunctionPresetName(preset))
+                                        .arg(hu)));
+            QVERIFY(opacity->GetValue(-300.0) > 0.0);
+        }
+        QVERIFY(!parseTransferFunctionPreset("bone"));
+        window_->setTransferFunctionPreset(TransferFunctionPreset::ColonWall);
+        // The default look is exactly the one the baselines were made with.
+        QCOMPARE(window_->endoscopicWidget()->grabFramebuffer(), colonWall);
+        QCOMPARE(window_->exporter()->composedFrame(FrameSize::Half, ViewType::Endoscopic, false),
+                 composedWall);
+    }
+
     void servesAHeadlessClientWhileStayingInteractive() {
         auto* panel = window_->servePanel();
+        auto* codec = panel->findChild<QComboBox*>("serveCodec");
+        auto* size = panel->findChild<QComboBox*>("serveFrameSize");
+        QVERIFY(codec && size);
+        codec->setCurrentIndex(codec->findData("png"));
+        size->setCurrentIndex(size->findData("half"));
         QCOMPARE(panel->startServing(), QString());
+        QCOMPARE(QSettings().value("serve/codec").toString(), QString("png"));
+        QCOMPARE(QSettings().value("serve/frameSize").toString(), QString("half"));
         const QStringList words = panel->readyLine().split(' ');
         QCOMPARE(words.size(), 5); // listening on ADDR:PORT token T
         const QString stats = scratch_.filePath("client.json");
         QProcess client;
         client.setProcessChannelMode(QProcess::ForwardedChannels);
         client.start(qEnvironmentVariable("WVC_BIN_DIR") + "/wvc-client",
-                     {"--headless", words[2], "--token", words[4], "--play", "8", "--size", "half",
-                      "--stats", stats});
+                     {"--headless", words[2], "--token", words[4], "--play", "20", "--size", "full",
+                      "--codec", "jpeg", "--display-ms", "100", "--name", "tester", "--stats",
+                      stats});
         QVERIFY(client.waitForStarted(10000));
         int steps = 0;
+        auto* table = panel->findChild<QTableWidget*>("viewerTable");
+        QVERIFY(table);
+        QStringList row; // the table as last seen with frames flowing
+        double bestRate = 0.0;
         while (client.state() != QProcess::NotRunning && steps < 600) {
             window_->navigation()->step(1); // the workstation keeps flying while it serves
             QTest::qWait(200);
             ++steps;
+            panel->refreshViewers();
+            if (table->rowCount() != 1 || !table->item(0, 3))
+                continue;
+            const double rate = table->item(0, 3)->text().toDouble();
+            if (rate > bestRate) {
+                bestRate = rate;
+                row.clear();
+                for (int col = 0; col < table->columnCount(); ++col)
+                    row << table->item(0, col)->text();
+            }
         }
+        QVERIFY2(bestRate > 0.0, "the viewer table showed a frame rate");
+        QCOMPARE(row.size(), 7);
+        QCOMPARE(row[0], QString("#1 tester"));
+        QCOMPARE(row[1], QString("png")); // the panel's codec, not the jpeg the client asked
+        QCOMPARE(row[2], QString("240x288 (half)"));
+        QVERIFY(row[4].toInt() > 0);
+        QVERIFY(row[5].toDouble() > 0.0);
+        QVERIFY2(row[6].startsWith("127.0.0.1:"), qPrintable(row[6]));
         QCOMPARE(client.state(), QProcess::NotRunning);
         QCOMPARE(client.exitStatus(), QProcess::NormalExit);
         QCOMPARE(client.exitCode(), 0);
@@ -181,7 +314,7 @@ private slots:
         QFile f(stats);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
-        QVERIFY(o.value("frames_received").toInt() >= 8);
+        QVERIFY(o.value("frames_received").toInt() >= 20);
         panel->stopServing();
         QVERIFY(!panel->isServing());
     }

@@ -7,6 +7,8 @@
 #include "wvc/protocol/Messages.h"
 #include "wvc/server/ServerConfig.h"
 
+#include "ViewerTraffic.h"
+
 #include <atomic>
 #include <cstdint>
 #include <deque>
@@ -88,6 +90,8 @@ public:
     /// Commands submitted to the command thread and not processed yet.
     std::atomic<int> queuedCommands{0};
     std::atomic<bool> closed{false};
+    /// Frames handed to the network thread for this client (ViewerStatus).
+    ViewerTraffic traffic;
 
     std::int64_t backlog() const { return inFlightBytes.load() + socketBacklog.load(); }
 

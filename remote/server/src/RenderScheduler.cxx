@@ -77,7 +77,10 @@ void RenderScheduler::runOne(FrameSource& source) {
 void RenderScheduler::deliverMessage(ClientSession& session, const protocol::Message& message) {
     auto bytes =
         std::make_shared<std::vector<std::uint8_t>>(protocol::MessageEncoder::encode(message));
-    session.inFlightBytes += static_cast<std::int64_t>(bytes->size());
+    const std::size_t size = bytes->size();
+    if (const auto* frame = std::get_if<protocol::Frame>(&message))
+        session.traffic.record(frame->width, frame->height, size); // before the client has it
+    session.inFlightBytes += static_cast<std::int64_t>(size);
     deliver_(session.id(), std::move(bytes));
 }
 

@@ -39,6 +39,7 @@ private:
     std::shared_ptr<ClientSession> pickNext();
     bool anyReady();
     void process(ClientSession& session, FrameJob& job, FrameSource& source);
+    /// Encodes and hands over a message (a Frame is counted in the session's traffic).
     void deliverMessage(ClientSession& session, const protocol::Message& message);
 
     RenderWorker& worker_;

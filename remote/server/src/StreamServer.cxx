@@ -43,4 +43,8 @@ int StreamServer::clientCount() const {
     return core_->clientCount();
 }
 
+std::vector<ViewerStatus> StreamServer::viewers() const {
+    return core_->viewers();
+}
+
 } // namespace wvc

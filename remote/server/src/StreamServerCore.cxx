@@ -32,6 +32,12 @@ StreamServerCore::StreamServerCore(ServerConfig config, RenderWorker& worker, QO
         config_.token = randomToken();
     if (config_.token.size() > protocol::kMaxTokenBytes)
         throw InputError("the access token is longer than 256 bytes");
+    if (config_.viewerDefaults.codec && *config_.viewerDefaults.codec >= protocol::kCodecCount)
+        throw InputError("unknown default codec " +
+                         std::to_string(int(*config_.viewerDefaults.codec)));
+    if (config_.viewerDefaults.sizeMode && *config_.viewerDefaults.sizeMode > 2)
+        throw InputError("unknown default frame size mode " +
+                         std::to_string(int(*config_.viewerDefaults.sizeMode)));
     if (!config_.log)
         config_.log = [](const std::string& line) {
             std::cerr << "wvc-server: " << line << std::endl;

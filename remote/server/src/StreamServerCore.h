@@ -12,10 +12,13 @@
 
 #include "wvc/server/RenderWorker.h"
 #include "wvc/server/ServerConfig.h"
+#include "wvc/server/ViewerStatus.h"
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <set>
+#include <vector>
 
 namespace wvc {
 
@@ -32,6 +35,8 @@ public:
     const std::string& token() const { return config_.token; }
     bool tls() const { return listener_->tls(); }
     int clientCount() const { return static_cast<int>(clients_.size()); }
+    /// Thread-safe snapshot of the connected viewers (see StreamServer::viewers).
+    std::vector<ViewerStatus> viewers() const;
 
     void onMessage(Connection& connection, protocol::Message&& message) override;
     void onClosed(Connection& connection) override;
@@ -43,7 +48,14 @@ private:
         Connection* rendering = nullptr;
         Connection* command = nullptr;
     };
+    /// @brief A connected viewer as the snapshot sees it (guarded by registryMutex_).
+    struct RegistryEntry {
+        std::shared_ptr<ClientSession> session;
+        std::string peer;
+        std::string name;
+    };
     void acceptPending();
+    SessionSettings settingsFor(const protocol::Hello& hello) const;
     int pendingConnections() const;
     void handleHello(Connection& c, const protocol::Hello& hello);
     void handleCommandHello(Connection& c, const protocol::CommandHello& hello);
@@ -62,6 +74,8 @@ private:
     std::unique_ptr<CommandProcessor> commands_;
     std::map<std::uint32_t, Client> clients_;
     std::set<Connection*> connections_;
+    mutable std::mutex registryMutex_;
+    std::map<std::uint32_t, RegistryEntry> registry_; ///< the same clients as clients_
     std::uint32_t nextClientId_ = 1;
     bool stopping_ = false;
 };

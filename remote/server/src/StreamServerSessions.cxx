@@ -64,18 +64,64 @@ void StreamServerCore::handleHello(Connection& c, const protocol::Hello& hello) 
         return;
     }
     const std::uint32_t id = nextClientId_++;
-    SessionSettings settings{hello.sizeMode, hello.codec, hello.quality, hello.mainView,
-                             hello.seriesLength};
+    const SessionSettings settings = settingsFor(hello);
     auto session = std::make_shared<ClientSession>(id, newSecret(), settings, NavigationState{},
                                                    config_.limits);
     clients_[id] = Client{session, &c, nullptr};
+    {
+        std::lock_guard<std::mutex> lock(registryMutex_);
+        registry_[id] = RegistryEntry{session, c.peer(), printable(hello.clientName)};
+    }
     c.attach(Connection::Role::Rendering, id);
     c.send(welcomeFor(*session));
     scheduler_->add(session);
     log("client " + std::to_string(id) + " connected from " + c.peer() + " (" +
-        protocol::codecWireName(hello.codec) + ", " + protocol::frameSizeModeName(hello.sizeMode) +
-        ", name '" + printable(hello.clientName) + "')");
+        protocol::codecWireName(settings.codec) + ", " +
+        protocol::frameSizeModeName(settings.sizeMode) + ", name '" + printable(hello.clientName) +
+        "')");
     expectCommandChannel(id);
+}
+
+SessionSettings StreamServerCore::settingsFor(const protocol::Hello& hello) const {
+    SessionSettings settings{hello.sizeMode, hello.codec, hello.quality, hello.mainView,
+                             hello.seriesLength};
+    if (config_.viewerDefaults.codec)
+        settings.codec = *config_.viewerDefaults.codec;
+    if (config_.viewerDefaults.sizeMode)
+        settings.sizeMode = static_cast<protocol::FrameSizeMode>(*config_.viewerDefaults.sizeMode);
+    return settings;
+}
+
+std::vector<ViewerStatus> StreamServerCore::viewers() const {
+    std::vector<RegistryEntry> entries;
+    std::vector<std::uint32_t> ids;
+    {
+        std::lock_guard<std::mutex> lock(registryMutex_);
+        for (const auto& [id, entry] : registry_) {
+            ids.push_back(id);
+            entries.push_back(entry);
+        }
+    }
+    std::vector<ViewerStatus> out;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        ViewerStatus v;
+        v.clientId = ids[i];
+        v.peer = entries[i].peer;
+        v.name = entries[i].name;
+        const SessionSettings settings =
+            entries[i].session->withState([](SessionState& s) { return s.settings; });
+        v.codec = settings.codec;
+        v.codecName = protocol::codecWireName(settings.codec);
+        v.sizeMode = protocol::frameSizeModeName(settings.sizeMode);
+        const ViewerTraffic::Summary traffic = entries[i].session->traffic.summary();
+        v.frameWidth = traffic.width;
+        v.frameHeight = traffic.height;
+        v.framesSent = traffic.frames;
+        v.framesPerSecond = traffic.framesPerSecond;
+        v.bytesPerFrame = traffic.bytesPerFrame;
+        out.push_back(std::move(v));
+    }
+    return out;
 }
 
 void StreamServerCore::expectCommandChannel(std::uint32_t id) {
@@ -145,6 +191,10 @@ void StreamServerCore::endClient(std::uint32_t id, const std::string& reason) {
         return;
     const Client client = it->second;
     clients_.erase(it);
+    {
+        std::lock_guard<std::mutex> lock(registryMutex_);
+        registry_.erase(id);
+    }
     client.session->closed.store(true);
     scheduler_->prune();
     for (Connection* c : {client.rendering, client.command}) {

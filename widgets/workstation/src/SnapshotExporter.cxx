@@ -9,6 +9,9 @@
 #include "wvc/workstation/StudyViews.h"
 #include "wvc/workstation/WorkstationWindow.h"
 
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
 #include <QApplication>
 #include <QDir>
 #include <QFileDialog>
@@ -17,6 +20,8 @@
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QSaveFile>
+#include <QSettings>
+#include <QStatusBar>
 
 namespace wvc {
 
@@ -25,9 +30,18 @@ SnapshotExporter::SnapshotExporter(WorkstationWindow* window) : QObject(window),
 SnapshotExporter::~SnapshotExporter() = default;
 
 FrameSource* SnapshotExporter::frameSource() {
-    if (!frameSource_ && window_->views())
+    if (!frameSource_ && window_->views()) {
         frameSource_ = std::make_unique<StudyFrameSource>(window_->views()->study());
+        if (look_ != TransferFunctionPreset::ColonWall)
+            setTransferFunctionPreset(look_);
+    }
     return frameSource_.get();
+}
+
+void SnapshotExporter::setTransferFunctionPreset(TransferFunctionPreset preset) {
+    look_ = preset;
+    if (frameSource_)
+        applyTransferFunctionPreset(*frameSource_->endoscopic().volume()->GetProperty(), preset);
 }
 
 void SnapshotExporter::resetFrameSource() {
@@ -111,6 +125,29 @@ QString SnapshotExporter::saveSequence(const QString& dir, int first, int last, 
     return error;
 }
 
+namespace {
+const char* const kExportDirKey = "lastExportDir";
+
+/// `name` in the folder the user exported to last (the working folder at first).
+QString suggestedPath(const QString& name) {
+    const QString dir = QSettings().value(kExportDirKey).toString();
+    return dir.isEmpty() ? name : QDir(dir).filePath(name);
+}
+
+void rememberExportDir(const QString& dir) {
+    QSettings().setValue(kExportDirKey, dir);
+}
+} // namespace
+
+void SnapshotExporter::reportSaved(const QString& error, const QString& done) {
+    if (!error.isEmpty()) {
+        window_->statusBar()->showMessage(tr("Export failed: %1").arg(error));
+        QMessageBox::warning(window_, tr("Export"), error);
+        return;
+    }
+    window_->statusBar()->showMessage(done, 15000);
+}
+
 void SnapshotExporter::exportViewSnapshot() {
     if (!window_->views())
         return;
@@ -122,27 +159,32 @@ void SnapshotExporter::exportViewSnapshot() {
         QInputDialog::getItem(window_, tr("Export snapshot"), tr("View:"), names, 0, false, &ok);
     if (!ok)
         return;
-    const QString path = QFileDialog::getSaveFileName(window_, tr("Save snapshot"), view + ".png",
-                                                      tr("PNG images (*.png)"));
+    const QString path = QFileDialog::getSaveFileName(
+        window_, tr("Save snapshot"), suggestedPath(view + ".png"), tr("PNG images (*.png)"));
     if (path.isEmpty())
         return;
+    rememberExportDir(QFileInfo(path).absolutePath());
     const auto type = parseViewType(view.toStdString());
-    const QString error = savePng(grabView(*type), path, true); // the dialog asked already
-    if (!error.isEmpty())
-        QMessageBox::warning(window_, tr("Export"), error);
+    const QImage image = grabView(*type);
+    reportSaved(savePng(image, path, true), // the dialog asked already
+                tr("Saved the %1 view (%2 x %3) to %4")
+                    .arg(view)
+                    .arg(image.width())
+                    .arg(image.height())
+                    .arg(path));
 }
 
 void SnapshotExporter::exportComposedFrame() {
     if (!window_->views())
         return;
-    const QString path = QFileDialog::getSaveFileName(window_, tr("Save composed frame"),
-                                                      "composed.png", tr("PNG images (*.png)"));
+    const QString path =
+        QFileDialog::getSaveFileName(window_, tr("Save composed frame"),
+                                     suggestedPath("composed.png"), tr("PNG images (*.png)"));
     if (path.isEmpty())
         return;
-    const QString error =
-        savePng(composedFrame(FrameSize::Full, ViewType::Endoscopic, true), path, true);
-    if (!error.isEmpty())
-        QMessageBox::warning(window_, tr("Export"), error);
+    rememberExportDir(QFileInfo(path).absolutePath());
+    reportSaved(savePng(composedFrame(FrameSize::Full, ViewType::Endoscopic, true), path, true),
+                tr("Saved the composed frame (480 x 576, six views) to %1").arg(path));
 }
 
 void SnapshotExporter::exportSequence() {
@@ -153,10 +195,12 @@ void SnapshotExporter::exportSequence() {
     bool ok = false;
     const int n =
         QInputDialog::getInt(window_, tr("Export fly-through"),
-                             tr("Frames from camera %1:").arg(here), 50, 1, count - here, 1, &ok);
+                             tr("Endoscopic frames to export, from camera %1 on:").arg(here), 50, 1,
+                             count - here, 1, &ok);
     if (!ok)
         return;
-    const QString dir = QFileDialog::getExistingDirectory(window_, tr("Folder for the frames"));
+    const QString dir = QFileDialog::getExistingDirectory(
+        window_, tr("Folder for the frames"), QSettings().value(kExportDirKey).toString());
     if (dir.isEmpty())
         return;
     bool overwrite = false;
@@ -168,16 +212,24 @@ void SnapshotExporter::exportSequence() {
             return;
         overwrite = true;
     }
-    QProgressDialog dialog(tr("Exporting frames..."), tr("Stop"), 0, n, window_);
+    rememberExportDir(dir);
+    QProgressDialog dialog(tr("Exporting %1 frames to %2...").arg(n).arg(dir), tr("Stop"), 0, n,
+                           window_);
     dialog.setWindowModality(Qt::WindowModal);
     dialog.setMinimumDuration(0);
+    int written = 0;
     const QString error = saveSequence(dir, here, here + n, static_cast<int>(ViewType::Endoscopic),
-                                       overwrite, [&dialog](int done, int) {
+                                       overwrite, [&dialog, &written](int done, int) {
+                                           written = done;
                                            dialog.setValue(done);
                                            return !dialog.wasCanceled();
                                        });
-    if (!error.isEmpty())
-        QMessageBox::warning(window_, tr("Export"), error);
+    reportSaved(error, tr("Exported %1 of %2 frames (frame_%3.png to frame_%4.png) to %5")
+                           .arg(written)
+                           .arg(n)
+                           .arg(here, 5, 10, QChar('0'))
+                           .arg(here + std::max(0, written - 1), 5, 10, QChar('0'))
+                           .arg(dir));
 }
 
 } // namespace wvc

@@ -17,11 +17,16 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QPushButton>
 #include <QSettings>
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QStyle>
 #include <QToolBar>
+
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
 
 #include <glm/vec2.hpp>
 
@@ -32,6 +37,21 @@ namespace wvc {
 namespace {
 constexpr int kSliceSide = 320;
 const char* const kRecentKey = "recentStudies";
+
+/// What each preparation stage does, in the words of the progress dialog.
+QString stageText(const QString& stage) {
+    if (stage == "load")
+        return QObject::tr("reading the scan");
+    if (stage == "segment")
+        return QObject::tr("finding the colon (segmentation, electronic cleansing)");
+    if (stage == "distance")
+        return QObject::tr("computing the distance field");
+    if (stage == "centerline")
+        return QObject::tr("tracing the centerline from rectum to cecum");
+    if (stage == "surface")
+        return QObject::tr("building the colon surface");
+    return stage;
+}
 } // namespace
 
 WorkstationWindow::WorkstationWindow(QWidget* parent)
@@ -50,6 +70,7 @@ WorkstationWindow::WorkstationWindow(QWidget* parent)
     preset_ = settings.value("windowLevel", "colon").toString() == "abdomen"
                   ? WindowLevelPreset::Abdomen
                   : WindowLevelPreset::Colon;
+    restoreTransferFunctionPreset();
     connect(navigation_, &NavigationController::stateChanged, this, &WorkstationWindow::refresh);
     connect(opener_, &StudyOpener::progress, this, &WorkstationWindow::onProgress);
     connect(opener_, &StudyOpener::opened, this, &WorkstationWindow::showStudy);
@@ -84,6 +105,7 @@ void WorkstationWindow::buildViews() {
                 [this, kind](QPointF p) { onSliceClicked(kind, p); });
     }
     grid->addWidget(overview_, 2, 0, 1, 2);
+    buildWelcome();
     auto* splitter = new QSplitter(Qt::Horizontal);
     splitter->addWidget(endoscopic_);
     splitter->addWidget(side);
@@ -121,6 +143,25 @@ void WorkstationWindow::buildToolBar() {
     connect(slider_, &QSlider::valueChanged, navigation_, &NavigationController::jumpTo);
     connect(speed_, QOverload<double>::of(&QDoubleSpinBox::valueChanged), navigation_,
             &NavigationController::setSpeed);
+    QStyle* style = this->style();
+    playAction_ = bar->addAction(style->standardIcon(QStyle::SP_MediaPlay), tr("Play"), navigation_,
+                                 &NavigationController::togglePlaying);
+    playAction_->setObjectName("playButton");
+    playAction_->setToolTip(tr("Fly along the centerline (Space)"));
+    bar->addAction(style->standardIcon(QStyle::SP_MediaSeekBackward), tr("Step back"), navigation_,
+                   [this] { navigation_->step(-1); })
+        ->setToolTip(tr("One position back (Left)"));
+    bar->addAction(style->standardIcon(QStyle::SP_MediaSeekForward), tr("Step ahead"), navigation_,
+                   [this] { navigation_->step(1); })
+        ->setToolTip(tr("One position ahead (Right)"));
+    bar->addAction(tr("Flip"), navigation_, &NavigationController::flip)
+        ->setToolTip(tr("Look the other way: turn the view 180 degrees (F)"));
+    connect(navigation_, &NavigationController::playingChanged, this, [this, style](bool on) {
+        playAction_->setIcon(
+            style->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+        playAction_->setText(on ? tr("Pause") : tr("Play"));
+    });
+    bar->addSeparator();
     bar->addWidget(new QLabel(tr(" Speed ")));
     bar->addWidget(speed_);
     bar->addSeparator();
@@ -186,6 +227,8 @@ void WorkstationWindow::buildMenus() {
     view->addAction(
         tr("Window/level: &abdomen (W400 L40)"), this,
         [this] { setPreset(WindowLevelPreset::Abdomen); }, QKeySequence(Qt::Key_2));
+    buildLookMenu(view);
+    view->addSeparator();
     view->addAction(serve_->toggleViewAction());
     serve_->toggleViewAction()->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
 
@@ -200,6 +243,7 @@ void WorkstationWindow::openPath(const QString& path) {
         return;
     }
     navigation_->setPlaying(false);
+    openingPath_ = path;
     statusBar()->showMessage(tr("Opening %1 ...").arg(path));
     opener_->open(path);
 }
@@ -220,26 +264,44 @@ void WorkstationWindow::chooseAndOpen(bool folder) {
 
 void WorkstationWindow::onProgress(const QString& stage, int index, double fraction) {
     if (!progress_) {
-        progress_ = new QProgressDialog(tr("Preparing the study..."), tr("Cancel"), 0, 500, this);
-        progress_->setWindowTitle(tr("Preparing"));
+        progress_ = new QProgressDialog(tr("Preparing the study..."), QString(), 0, 500, this);
+        progress_->setObjectName("preparationProgress");
+        // A click cancels, Escape too; an Enter left over from the folder dialog must not.
+        auto* cancel = new QPushButton(tr("Cancel"));
+        cancel->setAutoDefault(false);
+        cancel->setDefault(false);
+        progress_->setCancelButton(cancel);
+        progress_->setWindowTitle(tr("Preparing the study"));
         progress_->setMinimumDuration(0);
+        progress_->setMinimumWidth(440);
+        progress_->setAutoReset(false); // stays up while the study is written and opened
+        progress_->setAutoClose(false);
         progress_->setWindowModality(Qt::WindowModal);
         connect(progress_, &QProgressDialog::canceled, opener_, &StudyOpener::cancel);
     }
-    progress_->setLabelText(tr("Stage %1 of 5: %2").arg(index).arg(stage));
+    const bool done = index == 5 && fraction >= 1.0;
+    progress_->setLabelText(done ? tr("Preparing %1\nWriting the study folder and opening it...")
+                                       .arg(QFileInfo(openingPath_).fileName())
+                                 : tr("Preparing %1\nStage %2 of 5: %3")
+                                       .arg(QFileInfo(openingPath_).fileName())
+                                       .arg(index)
+                                       .arg(stageText(stage)));
     progress_->setValue(std::max(0, index - 1) * 100 + static_cast<int>(fraction * 100.0));
 }
 
 void WorkstationWindow::showStudy(std::shared_ptr<const Study> study, const QString& folder) {
-    delete progress_;
-    progress_ = nullptr;
+    if (progress_) // stays up while the scenes are built, so no moment shows neither
+        progress_->setLabelText(tr("Opening %1...").arg(QFileInfo(folder).fileName()));
     // The composed-frame renderer and the server borrow the old study: let go of them first.
     serve_->stopServing();
     exporter_->resetFrameSource();
     endoscopic_->setRenderer(nullptr);
     overview_->setRenderer(nullptr);
+    welcome_->hide();
     views_ = std::make_unique<StudyViews>(std::move(study));
     views_->slices().setPreset(preset_);
+    if (look_ != TransferFunctionPreset::ColonWall)
+        applyTransferFunctionPreset(*views_->endoscopic().volume()->GetProperty(), look_);
     studyFolder_ = folder;
     endoscopic_->setRenderer(views_->endoscopic().renderer());
     overview_->setRenderer(views_->overview().renderer());
@@ -254,6 +316,8 @@ void WorkstationWindow::showStudy(std::shared_ptr<const Study> study, const QStr
                                  .arg(count)
                                  .arg(views_->study().info.centerlineLengthMm, 0, 'f', 0));
     navigation_->reset(count);
+    delete progress_;
+    progress_ = nullptr;
     emit studyOpened(folder);
 }
 

@@ -120,6 +120,13 @@ Phantom generatePhantom(const PhantomOptions& options, const Progress& progress 
 /// another extension, IoError when a file cannot be written.
 void writePhantom(const Phantom& phantom, const std::string& ctPath);
 
+/// Writes the phantom CT as a DICOM CT series into `folder`, one file per axial slice
+/// (`CT0001.dcm` = the most inferior): modality CT, identity orientation (1\0\0\0\1\0), image
+/// positions and spacing of the CT grid, stored values HU + 1024 with rescale slope 1 and
+/// intercept -1024, patient WVC^PHANTOM. Written into a temporary folder beside `folder` and
+/// renamed onto it at the end. Throws IoError when `folder` exists and is not empty, or a file
+/// cannot be written.
+void writePhantomDicom(const Phantom& phantom, const std::string& folder);
 /// Reads a `<stem>.truth.json` written by writePhantom, and the lumen mask it references
 /// (beside it). Throws IoError / InputError.
 PhantomTruth readPhantomTruth(const std::string& truthJsonPath);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace wvc {
@@ -31,6 +32,17 @@ struct ServerLimits {
     int historyFrames = 4096;              ///< frame states remembered for Pause, per client
 };
 
+/// @brief Codec and frame size a server gives every new viewer (the workstation's serve panel).
+///
+/// A Hello always names a codec and a size mode, so "no preference" cannot be told apart on the
+/// wire: a field that is set replaces what the Hello asked for when the viewer connects; an empty
+/// field leaves the Hello's choice. Afterwards the viewer's own codec and frame-size commands
+/// change its session as usual.
+struct ViewerDefaults {
+    std::optional<std::uint8_t> codec;    ///< wire value 0..7 (docs/PROTOCOL.md, codec)
+    std::optional<std::uint8_t> sizeMode; ///< 0 full (480x576), 1 half (240x288), 2 auto
+};
+
 /// @brief How to run a StreamServer.
 struct ServerConfig {
     std::string listenAddress = "127.0.0.1"; ///< never 0.0.0.0 unless asked for
@@ -41,6 +53,7 @@ struct ServerConfig {
     std::string serverName = "wvc-server";
     StudySummary study;
     ServerLimits limits;
+    ViewerDefaults viewerDefaults; ///< empty: every viewer's Hello decides
     /// One line per event (connections, refusals with reasons, closes). Default: stderr.
     std::function<void(const std::string&)> log;
 };

@@ -6,11 +6,13 @@
 
 #include "wvc/server/RenderWorker.h"
 #include "wvc/server/ServerConfig.h"
+#include "wvc/server/ViewerStatus.h"
 
 #include <QObject>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace wvc {
 
@@ -36,6 +38,9 @@ public:
     std::string readyLine() const;
     /// Sessions with a rendering channel right now.
     int clientCount() const;
+    /// The connected viewers, by client id: codec, frame size, frames sent and their rate.
+    /// Thread-safe (a consistent copy per viewer); empty when not serving.
+    std::vector<ViewerStatus> viewers() const;
 
 private:
     std::unique_ptr<StreamServerCore> core_;

@@ -5,6 +5,7 @@
 /// without asking.
 
 #include "wvc/core/FrameLayout.h"
+#include "wvc/rendering/TransferFunctionPreset.h"
 
 #include <QObject>
 #include <QString>
@@ -16,6 +17,7 @@ class QImage;
 namespace wvc {
 
 class FrameSource;
+class StudyFrameSource;
 class WorkstationWindow;
 
 /// @brief Writes PNGs of the workstation's views. The interactive slots ask for names with
@@ -42,6 +44,8 @@ public:
     /// The composed-frame renderer shared with the server (created on first use).
     FrameSource* frameSource();
     void resetFrameSource();
+    /// The endoscopic look of the composed frames (and so of the viewers' frames).
+    void setTransferFunctionPreset(TransferFunctionPreset preset);
 
 public slots:
     void exportViewSnapshot();
@@ -50,9 +54,12 @@ public slots:
 
 private:
     QImage grabFor(int what);
+    /// The outcome of an interactive export: a warning box, or `done` in the status bar.
+    void reportSaved(const QString& error, const QString& done);
 
     WorkstationWindow* window_;
-    std::unique_ptr<FrameSource> frameSource_;
+    std::unique_ptr<StudyFrameSource> frameSource_;
+    TransferFunctionPreset look_ = TransferFunctionPreset::ColonWall;
 };
 
 } // namespace wvc

@@ -4,12 +4,15 @@
 /// overview beside it, all linked to one navigation state; open, export, serve.
 
 #include "wvc/rendering/SliceViews.h"
+#include "wvc/rendering/TransferFunctionPreset.h"
 #include "wvc/study/Study.h"
 
 #include <QMainWindow>
 
 #include <memory>
 
+class QAction;
+class QActionGroup;
 class QLabel;
 class QMenu;
 class QProgressDialog;
@@ -45,6 +48,10 @@ public:
     SceneViewWidget* overviewWidget() const { return overview_; }
     SliceImageWidget* sliceWidget(SliceKind kind) const { return slices_[int(kind)]; }
     QString studyFolder() const { return studyFolder_; }
+    /// The endoscopic view's look (View > Endoscopic look), persisted in QSettings.
+    TransferFunctionPreset transferFunctionPreset() const { return look_; }
+    /// Changes the look of the endoscopic view on screen, in exports and for viewers, live.
+    void setTransferFunctionPreset(TransferFunctionPreset preset);
 
 signals:
     void studyOpened(const QString& folder);
@@ -52,9 +59,11 @@ signals:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     void buildViews();
+    void buildWelcome();
     void buildMenus();
     void buildToolBar();
     void showStudy(std::shared_ptr<const Study> study, const QString& folder);
@@ -64,6 +73,8 @@ private:
     void onOverviewClicked(QPoint pos);
     void chooseAndOpen(bool folder);
     void setPreset(WindowLevelPreset preset);
+    void buildLookMenu(QMenu* view);
+    void restoreTransferFunctionPreset(); ///< from QSettings, ColonWall by default
     void rememberRecent(const QString& path);
     void rebuildRecentMenu();
     void showShortcuts();
@@ -84,6 +95,11 @@ private:
     QProgressDialog* progress_ = nullptr;
     QString studyFolder_;
     WindowLevelPreset preset_ = WindowLevelPreset::Colon;
+    TransferFunctionPreset look_ = TransferFunctionPreset::ColonWall;
+    QActionGroup* lookActions_ = nullptr;
+    QAction* playAction_ = nullptr;
+    QWidget* welcome_ = nullptr; ///< the "no study open" panel over the endoscopic view
+    QString openingPath_;        ///< what the progress dialog is preparing
 };
 
 } // namespace wvc
