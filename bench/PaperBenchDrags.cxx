@@ -74,8 +74,10 @@ nlohmann::json runRenderExperiment(PaperHarness& h, const PaperOptions& o) {
         const int count = study->cameraCount();
         for (int vi = 0; vi < kViewTypeCount; ++vi) {
             const ViewType v = static_cast<ViewType>(vi);
-            // Only the endoscopic ray caster uses the distance field; the others once each.
-            const int repeats = v == ViewType::Endoscopic ? o.renderRepeats : 1;
+            // Only the endoscopic ray caster uses the distance field; the others (fast, and
+            // the same either way) a few times, to average out single-frame noise.
+            const int repeats =
+                v == ViewType::Endoscopic ? o.renderRepeats : std::max(2, o.renderRepeats / 2);
             for (int side : {240, 480}) {
                 nlohmann::json row{{"view", viewTypeName(v)}, {"side", side}};
                 NavigationState s;

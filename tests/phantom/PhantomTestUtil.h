@@ -1,10 +1,11 @@
 #pragma once
 /// @file PhantomTestUtil.h
-/// @brief Helpers for the phantom tests: voxel access, scratch folders, 6-connected
-/// component labels.
+/// @brief Helpers for the phantom tests: voxel access, scratch folders, folder listings,
+/// 6-connected component labels.
 
 #include <vtkImageData.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -15,6 +16,15 @@
 #include <vector>
 
 namespace wvc::test {
+
+/// The names in a folder, sorted.
+inline std::vector<std::string> listDir(const std::string& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
 
 /// @brief Index arithmetic on a VTK image (point = origin + ijk * spacing).
 struct Grid {

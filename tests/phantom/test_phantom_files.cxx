@@ -18,20 +18,13 @@
 using namespace wvc;
 using wvc::test::Grid;
 namespace fs = std::filesystem;
+using wvc::test::listDir;
 
 namespace {
 
 const Phantom& smallPhantom() {
     static const Phantom phantom = generatePhantom({PhantomSize::Small, 11});
     return phantom;
-}
-
-std::vector<std::string> listDir(const std::string& dir) {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir))
-        names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
 }
 
 struct ToolRun {
