@@ -104,6 +104,9 @@ float g_tEnter;
 float g_tExit;
 int g_k;
 int g_budget;
+float g_foundHu;  // HU at g_k when fineSearch() found a sample that can be visible
+float g_beforeHu; // HU at g_k - 1 then, where fineSearch() read it (else kUnknownHu)
+const float kUnknownHu = 1.0e30;
 
 float sampleT()
 {
@@ -131,13 +134,16 @@ void jumpWhileFar()
 // look at the distance field returns 2 when the wall is far again; 0 at the end of the ray.
 int fineSearch()
 {
+  g_foundHu = kUnknownHu;
   for (int n = 1; g_budget > 0; --g_budget, ++n)
   {
     float t = sampleT();
     if (t > g_tExit)
       return 0;
     vec3 p = g_o + t * g_d;
-    if (sampleHu(p) > u_firstVisibleHu)
+    g_beforeHu = g_foundHu;
+    g_foundHu = sampleHu(p);
+    if (g_foundHu > u_firstVisibleHu)
       return 1;
     g_k += 1;
     if (u_skipping != 0 && n % SKIP_RECHECK_STEPS == 0 &&
@@ -161,26 +167,58 @@ bool findVisibleSample()
   return false;
 }
 
-// Composites the run of visible samples from g_k on, front to back; stops at the first
-// transparent sample, at opacity 0.99 or at the end of the ray.
+// The offset from g_k's position (g_k: the first sample found that can be visible) of the
+// point one step past where the CT crosses the first visible HU just before g_k (linear
+// between the two samples around the crossing). These come from the fixed grid: without
+// skipping the crossing lies between g_k - 1 and g_k; a jump that skipped a faint
+// partial-volume sample before g_k is caught by looking up to SURFACE_LOOKBACK samples back,
+// so both give the same offset.
+#define SURFACE_LOOKBACK 3
+float surfaceOffset()
+{
+  float t = sampleT();
+  float after = g_foundHu;
+  for (int back = 1; back <= SURFACE_LOOKBACK && g_k - back >= 0; ++back)
+  {
+    float before = back == 1 && g_beforeHu != kUnknownHu ? g_beforeHu
+                                                         : sampleHu(g_o + (t - u_step) * g_d);
+    if (before <= u_firstVisibleHu)
+    {
+      float f = after > before ? (u_firstVisibleHu - before) / (after - before) : 1.0;
+      return (clamp(f, 0.0, 1.0) - float(back) + 1.0) * u_step;
+    }
+    after = before;
+    t -= u_step;
+  }
+  return 0.0;
+}
+
+// Composites the run of visible samples from g_k on, front to back, each shifted by
+// surfaceOffset(): the run starts a step into the wall, wherever the grid happens to fall,
+// which would otherwise draw the grid's spheres around the camera as rings on the wall. Stops at a
+// transparent sample after the first, at opacity 0.99 or at the end of the ray; always
+// advances g_k past its first sample.
 void compositeRun(inout vec4 acc, inout float hitT, vec3 rayDir)
 {
-  for (; g_budget > 0; --g_budget)
+  float offset = surfaceOffset();
+  for (int n = 0; g_budget > 0; --g_budget, ++n)
   {
-    float t = sampleT();
+    float t = sampleT() + offset;
     if (t > g_tExit)
       return;
     vec3 p = g_o + t * g_d;
     vec4 c = classify(sampleHu(p));
-    if (c.a <= 0.0)
+    if (c.a <= 0.0 && n > 0)
       return;
+    g_k += 1;
+    if (c.a <= 0.0)
+      continue;
     float a = 1.0 - pow(1.0 - min(c.a, 0.9999), u_step / u_opacityUnit);
     vec3 rgb = shade(p, c.rgb, rayDir);
     acc.rgb += (1.0 - acc.a) * a * rgb;
     acc.a += (1.0 - acc.a) * a;
     if (hitT < 0.0 && acc.a >= 0.5)
       hitT = t;
-    g_k += 1;
     if (acc.a >= 0.99)
       return;
   }

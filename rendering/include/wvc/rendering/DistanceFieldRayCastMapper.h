@@ -29,7 +29,9 @@ class RayCastTextures;
 /// sample half a voxel diagonal away from the wall voxels, so it never jumps through a wall or fold
 /// and every skipped sample is transparent where the lumen holds air (see RayCastGeometry.cxx).
 /// Elsewhere it samples, classifies, shades (central differences, headlight Phong with the
-/// property's ambient/diffuse/specular) and composites front to back until opacity 0.99. The depth
+/// property's ambient/diffuse/specular) and composites front to back until opacity 0.99; each
+/// run of visible samples starts one step past where the CT crosses into visibility (found
+/// between two grid samples), so the sample grid leaves no rings on the wall. The depth
 /// of the first opaque sample (accumulated opacity >= 0.5) is written to the depth buffer (paper
 /// Eq. 3), so opaque geometry in the same renderer is hidden behind the colon wall.
 /// Composite blending only; the property's first component only.
