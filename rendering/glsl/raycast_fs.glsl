@@ -205,7 +205,10 @@ void compositeRun(inout vec4 acc, inout float hitT, vec3 rayDir)
   {
     float t = sampleT() + offset;
     if (t > g_tExit)
+    {
+      g_budget = 0; // the ray is done (the shifted run can end past g_k's own exit test)
       return;
+    }
     vec3 p = g_o + t * g_d;
     vec4 c = classify(sampleHu(p));
     if (c.a <= 0.0 && n > 0)
