@@ -92,7 +92,9 @@ void writeSeries(const Phantom& phantom, const std::string& folder) {
 void writePhantomDicom(const Phantom& phantom, const std::string& folder) {
     if (!phantom.ct || phantom.ct->GetScalarType() != VTK_SHORT)
         throw InputError("writePhantomDicom needs a phantom CT in int16 HU");
-    const fs::path target(folder);
+    fs::path target = fs::path(folder).lexically_normal();
+    if (target.filename().empty()) // "DIR/"
+        target = target.parent_path();
     std::error_code ec;
     if (fs::exists(target, ec) && !(fs::is_directory(target, ec) && fs::is_empty(target, ec)))
         throw IoError("cannot write the DICOM series: " + folder +
