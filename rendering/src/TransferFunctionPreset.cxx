@@ -88,13 +88,6 @@ std::optional<TransferFunctionPreset> parseTransferFunctionPreset(const std::str
     return std::nullopt;
 }
 
-vtkSmartPointer<vtkVolumeProperty> makeTransferFunctionProperty(TransferFunctionPreset preset) {
-    auto property = ColonTransferFunction::makeProperty();
-    if (preset != TransferFunctionPreset::ColonWall)
-        applyTransferFunctionPreset(*property, preset);
-    return property;
-}
-
 void applyTransferFunctionPreset(vtkVolumeProperty& property, TransferFunctionPreset preset) {
     vtkColorTransferFunction* color = property.GetRGBTransferFunction(0);
     vtkPiecewiseFunction* opacity = property.GetScalarOpacity(0);

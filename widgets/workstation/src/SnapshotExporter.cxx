@@ -32,8 +32,7 @@ SnapshotExporter::~SnapshotExporter() = default;
 FrameSource* SnapshotExporter::frameSource() {
     if (!frameSource_ && window_->views()) {
         frameSource_ = std::make_unique<StudyFrameSource>(window_->views()->study());
-        if (look_ != TransferFunctionPreset::ColonWall)
-            setTransferFunctionPreset(look_);
+        setTransferFunctionPreset(look_);
     }
     return frameSource_.get();
 }

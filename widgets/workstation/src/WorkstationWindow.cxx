@@ -300,8 +300,7 @@ void WorkstationWindow::showStudy(std::shared_ptr<const Study> study, const QStr
     welcome_->hide();
     views_ = std::make_unique<StudyViews>(std::move(study));
     views_->slices().setPreset(preset_);
-    if (look_ != TransferFunctionPreset::ColonWall)
-        applyTransferFunctionPreset(*views_->endoscopic().volume()->GetProperty(), look_);
+    applyTransferFunctionPreset(*views_->endoscopic().volume()->GetProperty(), look_);
     studyFolder_ = folder;
     endoscopic_->setRenderer(views_->endoscopic().renderer());
     overview_->setRenderer(views_->overview().renderer());

@@ -3,8 +3,6 @@
 /// @brief The looks a radiologist can pick for the endoscopic view: the classic colon wall,
 /// a mucosa-detail look and a translucency look, all transparent through the lumen.
 
-#include <vtkSmartPointer.h>
-
 #include <optional>
 #include <string>
 
@@ -32,9 +30,6 @@ const char* transferFunctionPresetTitle(TransferFunctionPreset preset);
 /// Parses a name written by transferFunctionPresetName; empty when unknown.
 std::optional<TransferFunctionPreset> parseTransferFunctionPreset(const std::string& name);
 
-/// A new property with the preset's functions and shading (ColonWall gives exactly
-/// ColonTransferFunction::makeProperty()).
-vtkSmartPointer<vtkVolumeProperty> makeTransferFunctionProperty(TransferFunctionPreset preset);
 /// Rewrites `property`'s colour and opacity functions in place and sets the preset's shading,
 /// so every mapper sharing the property (or its functions) shows the preset on its next render;
 /// the distance-field mapper re-uploads its transfer texture when their MTime changes.
