@@ -194,8 +194,8 @@ float surfaceOffset()
 }
 
 // Composites the run of visible samples from g_k on, front to back, each shifted by
-// surfaceOffset(): the run starts a step into the wall, wherever the grid happens to fall,
-// which would otherwise draw the grid's spheres around the camera as rings on the wall. Stops at a
+// surfaceOffset(): the run starts a step into the wall wherever the grid happens to fall
+// (unshifted, the grid's spheres around the camera show as rings on the wall). Stops at a
 // transparent sample after the first, at opacity 0.99 or at the end of the ray; always
 // advances g_k past its first sample.
 void compositeRun(inout vec4 acc, inout float hitT, vec3 rayDir)
