@@ -169,6 +169,8 @@ int runPaper(int argc, char** argv) {
     stage(results, "table1_separation", [&] { return runSeparationExperiment(h, o); });
     stage(results, "series", [&] { return runSeriesExperiment(h, o); });
     stage(results, "pipeline", [&] { return runPipelineExperiment(h, o); });
+    stage(results, "latency_sweep", [&] { return runLatencySweep(h, o); });
+    stage(results, "separation_sweep", [&] { return runSeparationSweep(h, o); });
     stage(results, "table3_drags", [&] { return runDragExperiment(h, o); });
     stage(results, "live_series", [&] { return runLiveSeriesExperiment(h, o); });
     stage(results, "table4_render", [&] { return runRenderExperiment(h, o); });

@@ -66,21 +66,89 @@ double pipelineFraction(const json& results) {
     return worst == 1e300 ? 0.0 : worst;
 }
 
+/// The round trip (ms) at which the latency sweep's waiting series of 5 first reaches
+/// `target` times series of 1, interpolated between rows; negative when it never does.
+double roundTripForSeriesRatio(const json& results, double target) {
+    const json& rows = results["latency_sweep"]["rows"];
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const double ratio = rows[i]["ratio"].get<double>();
+        if (ratio < target)
+            continue;
+        const double rtt = rows[i]["round_trip_ms"].get<double>();
+        if (i == 0)
+            return rtt;
+        const double r0 = rows[i - 1]["ratio"].get<double>();
+        const double t0 = rows[i - 1]["round_trip_ms"].get<double>();
+        return t0 + (target - r0) / std::max(1e-9, ratio - r0) * (rtt - t0);
+    }
+    return -1.0;
+}
+
+std::string seriesShortfall(const json& results) {
+    const json& rows = results["latency_sweep"]["rows"];
+    std::ostringstream s;
+    s << "Series hide the per-request latency (request round trip, first render, first "
+         "transfer). The paper's PDA over 802.11b paid about 285 ms per frame at series 1 "
+         "(3.5 fps), of which about 100 ms decode and display; here the link adds about a "
+         "millisecond and the client decodes in milliseconds, so a series of 1 already runs "
+         "near the link/render bound. In the latency sweep below";
+    const double rtt = roundTripForSeriesRatio(results, 2.3);
+    char buf[160];
+    if (rtt >= 0)
+        std::snprintf(buf, sizeof buf, ", series of 5 reach 2.3x at a round trip of about %.0f ms",
+                      rtt);
+    else if (!rows.empty())
+        std::snprintf(buf, sizeof buf, ", series of 5 reach %.2fx at a %.0f ms round trip",
+                      rows.back()["ratio"].get<double>(),
+                      rows.back()["round_trip_ms"].get<double>());
+    else
+        std::snprintf(buf, sizeof buf, " (not run)");
+    s << buf << ": the gain is the link's and client's latency, not the method's.";
+    return s.str();
+}
+
+std::string separationShortfall(const json& results) {
+    double low = 1e300, high = -1e300, full = -1;
+    for (const json& row : results["separation_sweep"]["rows"]) {
+        const double gain = row["psnr_gain_percent"].get<double>();
+        if (row["chroma"] == "4:4:4")
+            full = gain;
+        else if (row["overlays"] != "markers only") {
+            low = std::min(low, gain);
+            high = std::max(high, gain);
+        }
+    }
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "In the sweep below the gain stays within %.1f-%.1f%% over JPEG quality 50-90 "
+                  "and centerline widths 1 px to 2x, and falls to %.1f%% with 4:4:4 chroma: it is "
+                  "mostly the burnt-in green centerline losing its colour to 4:2:0 chroma "
+                  "subsampling, so it scales with the centerline's length in the frame.",
+                  low, high, full);
+    double ceiling = 0;
+    for (const json& row : results["fig8_codecs"]["codecs"])
+        if (row["codec"] == "raw")
+            ceiling = row["psnr_db"].get<double>();
+    const double imageOnly = results["table1_separation"]["image_only"]["psnr_db"].get<double>();
+    char tail[320];
+    std::snprintf(tail, sizeof tail,
+                  " The paper's image-only frames were 8.6 dB below its lossless RGB565 PSNR "
+                  "(30.5 against 39.1), ours %.1f dB (%.1f against %.1f), which suggests its "
+                  "frames carried more overlay edge. Lowering the quality or drawing more lines "
+                  "would move the ratio, not the product.",
+                  ceiling - imageOnly, imageOnly, ceiling);
+    return std::string(buf) + tail;
+}
+
 } // namespace
 
 std::string paperAcceptance(const json& results) {
     const std::vector<Check> checks = {
         {"series of 5 / series of 1, client fps (Table 2 average)", seriesRatio(results), 2.3, "x",
-         "Series hide the per-request latency (request round trip, first render, first "
-         "transfer). The paper's PDA over 802.11b paid about 285 ms per request (3.5 fps at "
-         "series 1) mostly in latency and a ~100 ms decode it could overlap with the next "
-         "transfer; here the link adds about a millisecond of delay and the client decodes in "
-         "milliseconds, so a series of 1 already runs near the link/render bound. The gain grows "
-         "with the link's round trip (try --profile 80211b) and the client's decode time."},
+         seriesShortfall(results)},
         {"image+vector PSNR gain over image only (Table 1)",
          results["table1_separation"]["psnr_gain_percent"].get<double>(), 17.0, "%",
-         "The gain comes from JPEG ringing around the burnt-in centerline; it depends on how "
-         "much of the frame the overlay covers and on the JPEG quality (75 here)."},
+         separationShortfall(results)},
         {"frames shown with / without intermediate frames (Table 3, worst case)",
          dragRatio(results), 5.0, "x",
          "Eq. 1 gives floor(log2(max(|dx|,|dy|))) frames per pen event: short pen moves give "

@@ -96,21 +96,45 @@ nlohmann::json runCodecExperiment(PaperHarness& h, const PaperOptions&) {
             {"codecs", rows}};
 }
 
-nlohmann::json runSeparationExperiment(PaperHarness& h, const PaperOptions&) {
-    double liveMs = 0;
-    const auto frames = sampleFrames(h, FrameSize::Full, liveMs);
+namespace {
+
+/// One point of Table 1: JPEG settings and which overlays, how wide.
+struct SeparationPoint {
+    int quality = kJpegQuality;
+    JpegSubsampling chroma = JpegSubsampling::S420;
+    float widthScale = 1.0f; ///< polyline widths times this; 0: 1 px
+    bool lines = true, markers = true;
+    const char* label = "as served";
+};
+
+/// The frame's overlays as `p` selects them.
+OverlayList selectedOverlays(const OverlayList& overlays, const SeparationPoint& p) {
+    OverlayList out = overlays;
+    for (OverlayPolyline& line : out.polylines)
+        line.width = p.widthScale > 0 ? line.width * p.widthScale : 1.0f;
+    if (!p.lines)
+        out.polylines.clear();
+    if (!p.markers)
+        out.markers.clear();
+    return out;
+}
+
+/// Table 1 at one point: image+vector against image only.
+nlohmann::json separationAt(const std::vector<ComposedFrame>& frames, const SeparationPoint& p) {
     CodecParams params;
-    params.jpegQuality = kJpegQuality;
+    params.jpegQuality = p.quality;
+    params.subsampling = p.chroma;
     auto jpeg = makeCodec(CodecId::Jpeg, params);
     std::vector<double> psnrSep, psnrBurnt, encSep, encBurnt, decSep, decBurnt, bSep, bBurnt;
     for (const ComposedFrame& f : frames) {
+        const OverlayList overlays = selectedOverlays(f.overlays, p);
         RgbImage reference = f.image;
-        OverlayPainter::paint(reference, f.overlays);
+        OverlayPainter::paint(reference, overlays);
         // Image and vector: JPEG of the clean image, overlays as vectors.
         std::vector<std::uint8_t> img, vec;
         encSep.push_back(timedMs([&] {
             img = jpeg->encode(f.image);
-            vec = encodeOverlays(f.overlays);
+            vec = encodeOverlays(overlays);
         }));
         RgbImage shown;
         decSep.push_back(timedMs([&] {
@@ -123,7 +147,7 @@ nlohmann::json runSeparationExperiment(PaperHarness& h, const PaperOptions&) {
         std::vector<std::uint8_t> burnt;
         encBurnt.push_back(timedMs([&] {
             RgbImage withOverlay = f.image;
-            OverlayPainter::paint(withOverlay, f.overlays);
+            OverlayPainter::paint(withOverlay, overlays);
             burnt = jpeg->encode(withOverlay);
         }));
         RgbImage shownBurnt;
@@ -135,7 +159,7 @@ nlohmann::json runSeparationExperiment(PaperHarness& h, const PaperOptions&) {
     }
     const double sep = paperMean(psnrSep), burntQ = paperMean(psnrBurnt);
     return {{"frames", frames.size()},
-            {"jpeg_quality", kJpegQuality},
+            {"jpeg_quality", p.quality},
             {"image_and_vector",
              {{"psnr_db", sep},
               {"separate_encode_ms", paperMean(encSep)},
@@ -147,6 +171,38 @@ nlohmann::json runSeparationExperiment(PaperHarness& h, const PaperOptions&) {
               {"decode_display_ms", paperMean(decBurnt)},
               {"bytes_per_frame", paperMean(bBurnt)}}},
             {"psnr_gain_percent", burntQ > 0 ? (sep / burntQ - 1.0) * 100.0 : 0.0}};
+}
+
+} // namespace
+
+nlohmann::json runSeparationExperiment(PaperHarness& h, const PaperOptions&) {
+    double liveMs = 0;
+    return separationAt(sampleFrames(h, FrameSize::Full, liveMs), SeparationPoint{});
+}
+
+nlohmann::json runSeparationSweep(PaperHarness& h, const PaperOptions&) {
+    double liveMs = 0;
+    const auto frames = sampleFrames(h, FrameSize::Full, liveMs);
+    using S = JpegSubsampling;
+    const SeparationPoint points[] = {{kJpegQuality, S::S420, 1.0f, true, true, "as served"},
+                                      {50, S::S420, 1.0f, true, true, "as served"},
+                                      {90, S::S420, 1.0f, true, true, "as served"},
+                                      {kJpegQuality, S::S444, 1.0f, true, true, "as served"},
+                                      {kJpegQuality, S::S420, 0.0f, true, true, "lines 1 px"},
+                                      {kJpegQuality, S::S420, 2.0f, true, true, "lines 2x"},
+                                      {kJpegQuality, S::S420, 1.0f, true, false, "lines only"},
+                                      {kJpegQuality, S::S420, 1.0f, false, true, "markers only"}};
+    nlohmann::json rows = nlohmann::json::array();
+    for (const SeparationPoint& p : points) {
+        const nlohmann::json t = separationAt(frames, p);
+        rows.push_back({{"jpeg_quality", p.quality},
+                        {"chroma", p.chroma == S::S444 ? "4:4:4" : "4:2:0"},
+                        {"overlays", p.label},
+                        {"psnr_image_and_vector_db", t["image_and_vector"]["psnr_db"]},
+                        {"psnr_image_only_db", t["image_only"]["psnr_db"]},
+                        {"psnr_gain_percent", t["psnr_gain_percent"]}});
+    }
+    return {{"frames", frames.size()}, {"rows", rows}};
 }
 
 } // namespace wvc::bench

@@ -30,6 +30,11 @@ nlohmann::json runCodecExperiment(PaperHarness& h, const PaperOptions& o);
 nlohmann::json runSeparationExperiment(PaperHarness& h, const PaperOptions& o);
 /// Figs. 9-11, Table 2: series lengths, sizes and main views through the real path.
 nlohmann::json runSeriesExperiment(PaperHarness& h, const PaperOptions& o);
+/// Why the series figure depends on the link: series 1 and 5 (waiting and pipelined) at
+/// one-way delays from 0.5 to 100 ms, endoscopic half frames, modelled render time.
+nlohmann::json runLatencySweep(PaperHarness& h, const PaperOptions& o);
+/// Why the Table 1 gain depends on the frames: the gain at JPEG qualities and line widths.
+nlohmann::json runSeparationSweep(PaperHarness& h, const PaperOptions& o);
 /// Beyond the paper: pipelined against waiting client, with the link/renderer bound.
 nlohmann::json runPipelineExperiment(PaperHarness& h, const PaperOptions& o);
 /// The live-rendering run of the series sweep (no cache), fewer frames.

@@ -67,6 +67,10 @@ public:
                     bool intermediate);
     LinkStats linkStats() const { return relay_->stats(); }
     const LinkProfile& profile() const { return relay_->profile(); }
+    /// The relay's one-way delay and jitter from now on (the latency sweep).
+    void setLinkDelay(double oneWayDelayS, double jitterS) {
+        relay_->setDelay(oneWayDelayS, jitterS);
+    }
 
 private:
     std::unique_ptr<RenderWorker> worker_;

@@ -110,6 +110,11 @@ public:
         return stats_;
     }
 
+    void setDelay(double oneWayDelayS, double jitterS) {
+        profile_.oneWayDelayS = oneWayDelayS;
+        profile_.jitterS = jitterS;
+    }
+
     void shutdown() {
         if (timer_)
             timer_->stop();
@@ -280,6 +285,12 @@ void LinkRelay::stop() {
     thread_->wait();
     delete core_;
     core_ = nullptr;
+}
+
+void LinkRelay::setDelay(double oneWayDelayS, double jitterS) {
+    QMetaObject::invokeMethod(
+        context_, [this, oneWayDelayS, jitterS] { core_->setDelay(oneWayDelayS, jitterS); },
+        Qt::BlockingQueuedConnection);
 }
 
 LinkStats LinkRelay::stats() const {

@@ -69,6 +69,9 @@ public:
     std::uint16_t port() const { return port_; }
     const LinkProfile& profile() const { return profile_; }
     LinkStats stats() const;
+    /// Changes the one-way delay and jitter for the bytes sent from now on (profile() keeps
+    /// the relay's profile); used by the latency sweep.
+    void setDelay(double oneWayDelayS, double jitterS);
 
 private:
     void stop();

@@ -164,6 +164,36 @@ void renderSection(std::ostringstream& r, const json& t4) {
     r << "\n";
 }
 
+void sensitivitySection(std::ostringstream& r, const json& latency, const json& separation) {
+    r << "## What the two short figures depend on\n\n"
+      << "Series of 1 against 5 (the paper's waiting client, and ours pipelined), "
+      << latency["size"].get<std::string>() << " frames, "
+      << latency["main_view"].get<std::string>() << " main view, "
+      << latency["frames_per_run"].get<int>()
+      << " frames a run, render time modelled, the link's one-way delay set per row (same "
+         "rate, no jitter). The paper's own Table 2 implies about 285 ms a frame at series 1 "
+         "against about 120 ms at series 5.\n\n"
+      << "| round trip ms | series 1 fps | series 5 fps | 5 / 1 | series 5 pipelined fps | "
+         "pipelined / 1 |\n|---|---|---|---|---|---|\n";
+    for (const json& row : latency["rows"])
+        r << "| " << num(d(row, "round_trip_ms")) << " | " << num(d(row["series1"], "fps")) << " | "
+          << num(d(row["series5"], "fps")) << " | " << num(d(row, "ratio"), 2) << "x | "
+          << num(d(row["series5_pipelined"], "fps")) << " | " << num(d(row, "ratio_pipelined"), 2)
+          << "x |\n";
+    r << "\nTable 1 at other JPEG settings and overlays (the same "
+      << separation["frames"].get<int>() << " full frames; \"as served\" is what the product "
+      << "sends: centerline polylines and camera markers at their widths):\n\n"
+      << "| JPEG quality | chroma | overlays | image+vector dB | image only dB | gain |\n"
+      << "|---|---|---|---|---|---|\n";
+    for (const json& row : separation["rows"])
+        r << "| " << row["jpeg_quality"].get<int>() << " | " << row["chroma"].get<std::string>()
+          << " | " << row["overlays"].get<std::string>() << " | "
+          << num(d(row, "psnr_image_and_vector_db"), 2) << " | "
+          << num(d(row, "psnr_image_only_db"), 2) << " | " << num(d(row, "psnr_gain_percent"), 1)
+          << "% |\n";
+    r << "\n";
+}
+
 } // namespace
 
 /// The acceptance figures of issue 7 (ratios from this run), as report lines.
@@ -189,6 +219,7 @@ void writePaperReport(const json& results, const PaperOptions& o) {
          "endoscopic half, 1/21.1 s full, 1/64 s other main views). The live run below renders "
          "every frame.\n\n";
     r << paperAcceptance(results);
+    sensitivitySection(r, results["latency_sweep"], results["separation_sweep"]);
     codecSection(r, results["fig8_codecs"]);
     separationSection(r, results["table1_separation"]);
     seriesSection(r, results["series"]);

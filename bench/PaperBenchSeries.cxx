@@ -148,4 +148,40 @@ nlohmann::json runLiveSeriesExperiment(PaperHarness& h, const PaperOptions& o) {
         {"frames_per_run", o.liveFrames}, {"render_time", "live (this machine)"}, {"rows", rows}};
 }
 
+nlohmann::json runLatencySweep(PaperHarness& h, const PaperOptions& o) {
+    h.onSource([](CachedFrameSource& s) {
+        s.setLive(false);
+        s.setModelRenderTime(true);
+    });
+    const std::vector<double> delaysMs =
+        o.quick ? std::vector<double>{0.5, 50} : std::vector<double>{0.5, 2, 5, 10, 25, 50, 100};
+    const int frames = std::min(o.frames, 40);
+    nlohmann::json rows = nlohmann::json::array();
+    for (double ms : delaysMs) {
+        h.setLinkDelay(ms / 1000.0, 0.0);
+        const ClientRun one =
+            flyThrough(h, FrameSize::Half, ViewType::Endoscopic, 1, frames, false);
+        const ClientRun five =
+            flyThrough(h, FrameSize::Half, ViewType::Endoscopic, 5, frames, false);
+        const ClientRun piped =
+            flyThrough(h, FrameSize::Half, ViewType::Endoscopic, 5, frames, true);
+        const double ratio = one.fps() > 0 ? five.fps() / one.fps() : 0.0;
+        rows.push_back({{"one_way_delay_ms", ms},
+                        {"round_trip_ms", 2 * ms},
+                        {"series1", runJson(one)},
+                        {"series5", runJson(five)},
+                        {"series5_pipelined", runJson(piped)},
+                        {"ratio", ratio},
+                        {"ratio_pipelined", one.fps() > 0 ? piped.fps() / one.fps() : 0.0}});
+        std::cerr << "  latency " << ms << " ms one way: series 1 " << one.fps() << ", 5 "
+                  << five.fps() << " (" << ratio << "x), pipelined " << piped.fps() << " fps\n";
+    }
+    h.setLinkDelay(h.profile().oneWayDelayS, h.profile().jitterS);
+    return {{"frames_per_run", frames},
+            {"size", "half"},
+            {"main_view", "endoscopic"},
+            {"render_time", "modelled: the paper's Table 4 rate with the distance field"},
+            {"rows", rows}};
+}
+
 } // namespace wvc::bench

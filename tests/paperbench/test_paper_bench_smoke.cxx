@@ -55,6 +55,12 @@ TEST(PaperBenchSmoke, QuickRunFillsEveryTable) {
         EXPECT_GT(row["frames_shown"].get<int>(), 0) << row.dump();
     expectRows(r["series"]["sweep"], 10, "Figs. 9-11 sweep");
     expectRows(r["pipeline"]["rows"], 2, "pipelined client");
+    expectRows(r["latency_sweep"]["rows"], 2, "latency sweep");
+    for (const auto& row : r["latency_sweep"]["rows"])
+        EXPECT_GT(row["series1"]["frames_shown"].get<int>(), 0) << row.dump();
+    expectRows(r["separation_sweep"]["rows"], 8, "separation sweep");
+    for (const auto& row : r["separation_sweep"]["rows"])
+        EXPECT_GT(row["psnr_image_only_db"].get<double>(), 0.0) << row.dump();
     expectRows(r["table3_drags"]["rows"], 8, "Table 3");
     for (const auto& row : r["table3_drags"]["rows"])
         EXPECT_GT(row["frames_shown"].get<int>(), 0) << row.dump();

@@ -83,6 +83,37 @@ TEST(PaperLink, RelayDeliversIntactInOrderAndPaced) {
     EXPECT_LE(stats.maxExcessBytes, 0.0) << "the pacer released more than rate*t + burst";
 }
 
+/// Milliseconds for `bytes` bytes to go through the relay to the echo server and back.
+double echoRoundTripMs(QTcpSocket& client, int bytes) {
+    QElapsedTimer clock;
+    clock.start();
+    client.write(patternBytes(bytes));
+    int received = 0;
+    while (received < bytes && clock.elapsed() < 10000) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+        if (client.waitForReadyRead(1))
+            received += static_cast<int>(client.readAll().size());
+    }
+    return received == bytes ? clock.nsecsElapsed() / 1e6 : 1e9;
+}
+
+TEST(PaperLink, SetDelayChangesTheRoundTrip) {
+    EchoServer echo;
+    LinkProfile fast = *wvc::bench::linkProfile("paper");
+    fast.oneWayDelayS = 0.0;
+    auto relay = std::make_unique<LinkRelay>(fast, "127.0.0.1", echo.port());
+    QTcpSocket client;
+    client.connectToHost(QHostAddress::LocalHost, relay->port());
+    ASSERT_TRUE(client.waitForConnected(5000));
+    const double before = echoRoundTripMs(client, 100);
+    relay->setDelay(0.040, 0.0); // 40 ms on the way to the echo server and 40 ms back
+    const double after = echoRoundTripMs(client, 100);
+    EXPECT_LT(before, 40.0);
+    EXPECT_GE(after, 80.0) << "the delay set did not take effect";
+    EXPECT_LT(after, 1000.0);
+    EXPECT_DOUBLE_EQ(relay->profile().oneWayDelayS, 0.0) << "profile() keeps the run's profile";
+}
+
 TEST(PaperLink, ProfilesAreKnown) {
     for (const char* name : {"paper", "80211b", "80211n"})
         EXPECT_TRUE(wvc::bench::linkProfile(name).has_value()) << name;
