@@ -18,8 +18,11 @@ HeadlessClient::HeadlessClient(HeadlessOptions options, QObject* parent)
     connect(&session_, &RemoteSession::ready, this, [this] { advance(); });
     connect(&session_, &RemoteSession::idle, this, &HeadlessClient::onIdle);
     connect(&session_, &RemoteSession::frameShown, this, &HeadlessClient::onFrameShown);
-    connect(&session_, &RemoteSession::serverError, this,
-            [](const QString& m) { std::cerr << "wvc-client: " << m.toStdString() << "\n"; });
+    connect(&session_, &RemoteSession::serverError, this, [this](const QString& m) {
+        std::cerr << "wvc-client: " << m.toStdString() << "\n";
+        if (serverErrors_++ == 0)
+            firstServerError_ = m.toStdString();
+    });
     connect(&session_, &RemoteSession::failed, this, [this](ViewerErrorKind, const QString& m) {
         failAndExit(Error(Error::Kind::Protocol, "").exitCode(), m.toStdString());
     });
@@ -126,6 +129,10 @@ void HeadlessClient::finish() {
               << ", dropped " << s.framesDropped << ", " << s.bytesImage << " image bytes, "
               << s.bytesVector << " vector bytes, " << s.fps() << " fps, mean wait "
               << s.meanWaitS() << " s\n";
+    if (serverErrors_ > 0) // a script whose commands failed on the server did not succeed
+        return failAndExit(Error(Error::Kind::Protocol, "").exitCode(),
+                           "the server reported " + std::to_string(serverErrors_) +
+                               " error(s); the first: " + firstServerError_);
     exiting_ = true;
     QTimer::singleShot(0, qApp, [] { QCoreApplication::exit(0); });
 }

@@ -39,6 +39,8 @@ private:
     Step step_ = Step::Connecting;
     bool paused_ = false;
     bool exiting_ = false;
+    int serverErrors_ = 0;         ///< ErrorReports the server sent
+    std::string firstServerError_; ///< the first of them, for the exit line
 };
 
 } // namespace wvc

@@ -1,6 +1,7 @@
 #include "ServerOptions.h"
 
 #include "wvc/core/Error.h"
+#include "wvc/protocol/Wire.h"
 
 #include <cstdlib>
 
@@ -9,9 +10,13 @@ namespace wvc {
 const char* ServerOptions::usage() {
     return "usage: wvc-server STUDY_DIR [--listen ADDR] [--port P] [--token T]\n"
            "                  [--tls-cert CERT.pem --tls-key KEY.pem]\n"
+           "                  [--viewer-codec CODEC] [--viewer-size full|half|auto]\n"
            "Serves a prepared study to wvc clients. Listens on 127.0.0.1 unless --listen\n"
            "names an address; --port 0 (default) picks a free port. Prints one line\n"
-           "'listening on ADDR:PORT token T' when ready; stops on SIGINT/SIGTERM.";
+           "'listening on ADDR:PORT token T' when ready; stops on SIGINT/SIGTERM.\n"
+           "--viewer-codec (raw zlib png jpeg fs fs-png ccc ccc-zlib) and --viewer-size give\n"
+           "every viewer that codec and frame size when it connects, whatever it asked for;\n"
+           "by default each viewer's own choice holds. Viewers may change both later.";
 }
 
 namespace {
@@ -22,6 +27,19 @@ std::uint16_t parsePort(const std::string& text) {
     if (text.empty() || *end != '\0' || value < 0 || value > 65535)
         throw InputError("--port needs a number from 0 to 65535, not '" + text + "'");
     return static_cast<std::uint16_t>(value);
+}
+
+std::uint8_t parseViewerCodec(const std::string& text) {
+    if (const auto codec = protocol::parseCodecWireName(text))
+        return *codec;
+    throw InputError("--viewer-codec needs one of raw zlib png jpeg fs fs-png ccc ccc-zlib, not '" +
+                     text + "'");
+}
+
+std::uint8_t parseViewerSize(const std::string& text) {
+    if (const auto mode = protocol::parseFrameSizeMode(text))
+        return static_cast<std::uint8_t>(*mode);
+    throw InputError("--viewer-size needs full, half or auto, not '" + text + "'");
 }
 
 } // namespace
@@ -45,6 +63,10 @@ ServerOptions ServerOptions::parse(const std::vector<std::string>& args) {
             o.tlsCert = value();
         else if (a == "--tls-key")
             o.tlsKey = value();
+        else if (a == "--viewer-codec")
+            o.viewerCodec = parseViewerCodec(value());
+        else if (a == "--viewer-size")
+            o.viewerSize = parseViewerSize(value());
         else if (!a.empty() && a[0] == '-')
             throw InputError("unknown option " + a + " (see --help)");
         else if (o.studyDir.empty())

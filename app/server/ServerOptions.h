@@ -3,6 +3,7 @@
 /// @brief The command line of wvc-server.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ struct ServerOptions {
     std::string token; ///< empty: random per start
     std::string tlsCert;
     std::string tlsKey;
+    std::optional<std::uint8_t> viewerCodec; ///< codec wire value every new viewer gets
+    std::optional<std::uint8_t> viewerSize;  ///< frame size mode every new viewer gets
 
     static ServerOptions parse(const std::vector<std::string>& args);
     static const char* usage();

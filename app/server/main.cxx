@@ -54,6 +54,8 @@ wvc::ServerConfig configFor(const wvc::ServerOptions& o, const wvc::Study& study
     config.token = o.token;
     config.tlsCertPath = o.tlsCert;
     config.tlsKeyPath = o.tlsKey;
+    config.viewerDefaults.codec = o.viewerCodec;
+    config.viewerDefaults.sizeMode = o.viewerSize;
     config.study.name = std::filesystem::path(o.studyDir).filename().string();
     if (config.study.name.empty())
         config.study.name = std::filesystem::path(o.studyDir).parent_path().filename().string();
@@ -70,8 +72,14 @@ int run(int argc, char** argv) {
     const wvc::ServerOptions options =
         wvc::ServerOptions::parse(std::vector<std::string>(argv + 1, argv + argc));
     const wvc::Study study = wvc::StudyFolder::read(options.studyDir);
-    // The OpenGL context is created, used and destroyed on the render thread only.
-    wvc::RenderWorker worker([&study] { return std::make_unique<wvc::StudyFrameSource>(study); });
+    // The OpenGL context is created, used and destroyed on the render thread only. One probe
+    // frame there makes a server that cannot render (no display, no OpenGL 3.2) fail at start
+    // with one line, rather than answer every viewer's command with an error.
+    wvc::RenderWorker worker([&study] {
+        auto source = std::make_unique<wvc::StudyFrameSource>(study);
+        source->render(wvc::NavigationState{}, wvc::FrameSize::Half, wvc::ViewType::Endoscopic);
+        return source;
+    });
     int code = 0;
     {
         wvc::StreamServer server(configFor(options, study), worker);

@@ -136,6 +136,25 @@ TEST_F(HeadlessClient, WrongTokenExitsNonZeroWithOneLine) {
     EXPECT_EQ(errors.trimmed().count('\n'), 0) << errors.toStdString();
 }
 
+TEST_F(HeadlessClient, ServerErrorsMakeTheScriptFailAfterWritingStats) {
+    ServerLimits limits = test::ServerFixture::testLimits();
+    limits.maxPendingFrames = 2; // a series of 5 is refused with TooManyPendingFrames
+    test::ServerFixture server(60, limits);
+    const QString dir = scratch("server-error");
+    QString errors;
+    const int rc = runClient({"--headless", "127.0.0.1:" + QString::number(server.port()),
+                              "--token", QString::fromStdString(server.token()), "--play", "5",
+                              "--series", "5", "--stats", dir + "/stats.json"},
+                             &errors);
+    EXPECT_GT(rc, 0) << errors.toStdString();
+    EXPECT_TRUE(errors.contains("the server reported 1 error(s); the first: server error"))
+        << errors.toStdString();
+    EXPECT_TRUE(errors.contains("frames pending")) << errors.toStdString();
+    QFile file(dir + "/stats.json");
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly)) << "the stats are written all the same";
+    EXPECT_EQ(QJsonDocument::fromJson(file.readAll()).object()["frames_received"].toInt(), 1);
+}
+
 TEST_F(HeadlessClient, BadOptionsExitWithInputError) {
     QString errors;
     EXPECT_EQ(runClient({"--headless", "nowhere", "--token", "t"}, &errors), 2);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -146,4 +147,64 @@ TEST_F(ServerClientEndToEnd, WrongTokenIsRefused) {
     EXPECT_NE(run.exitCode, 0);
     EXPECT_NE(run.output.find("refused"), std::string::npos) << run.output;
     EXPECT_NE(server_->log().find("wrong access token"), std::string::npos);
+}
+
+TEST(ServerViewerDefaults, CommandLineDefaultsReplaceWhatTheViewerAsked) {
+    if (smallStudyDir().empty())
+        GTEST_SKIP() << "the small_study fixture (test-data/small-study) is missing";
+    ServerProcess server(smallStudyDir(),
+                         {"--port", "0", "--viewer-codec", "png", "--viewer-size", "half"},
+                         scratchDir("viewer-defaults"));
+    ASSERT_TRUE(server.ok()) << server.log();
+    const std::string stats = scratchDir("viewer-defaults-stats") + "/run.json";
+    const ClientRun run =
+        finish(startClient({"--headless", "127.0.0.1:" + std::to_string(server.port()), "--token",
+                            server.token(), "--stats", stats, "--play", "3", "--codec", "jpeg",
+                            "--size", "full"}),
+               stats);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_EQ(run.stats["codec_frames"], nlohmann::json({{"png", 4}})) << run.stats.dump();
+    EXPECT_EQ(run.stats["half_frames"].get<int>(), 4);
+    EXPECT_EQ(run.stats["full_frames"].get<int>(), 0);
+    EXPECT_EQ(server.terminate(), 0);
+}
+
+TEST(ServerViewerDefaults, UnknownCodecOrSizeIsRefusedWithOneLine) {
+    const std::filesystem::path bin = std::getenv("WVC_BIN_DIR");
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"--viewer-codec", "webp"},
+          std::vector<std::string>{"--viewer-size", "huge"}}) {
+        QProcess p;
+        p.setProcessChannelMode(QProcess::MergedChannels);
+        QStringList list{"/nonexistent-study"};
+        for (const std::string& a : args)
+            list << QString::fromStdString(a);
+        p.start(QString::fromStdString((bin / "wvc-server").string()), list);
+        ASSERT_TRUE(p.waitForFinished(30000));
+        const std::string out = p.readAll().toStdString();
+        EXPECT_EQ(p.exitStatus(), QProcess::NormalExit);
+        EXPECT_NE(p.exitCode(), 0) << out;
+        EXPECT_NE(out.find(args[0] + " needs"), std::string::npos) << out;
+        EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    }
+}
+
+TEST(ServerStart, WithoutADisplayItFailsAtStartWithOneLine) {
+    if (smallStudyDir().empty())
+        GTEST_SKIP() << "the small_study fixture (test-data/small-study) is missing";
+    const std::filesystem::path bin = std::getenv("WVC_BIN_DIR");
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove("DISPLAY");
+    p.setProcessEnvironment(env);
+    p.setProcessChannelMode(QProcess::MergedChannels);
+    p.start(QString::fromStdString((bin / "wvc-server").string()),
+            {QString::fromStdString(smallStudyDir()), "--port", "0"});
+    ASSERT_TRUE(p.waitForFinished(60000)) << "a server that cannot render must not wait";
+    const std::string out = p.readAll().toStdString();
+    EXPECT_EQ(p.exitStatus(), QProcess::NormalExit) << out;
+    EXPECT_NE(p.exitCode(), 0) << out;
+    EXPECT_NE(out.find("no X display"), std::string::npos) << out;
+    EXPECT_EQ(out.find("listening on"), std::string::npos) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }

@@ -283,6 +283,7 @@ private slots:
         auto* table = panel->findChild<QTableWidget*>("viewerTable");
         QVERIFY(table);
         QStringList row; // the table as last seen with frames flowing
+        QString tip;
         double bestRate = 0.0;
         while (client.state() != QProcess::NotRunning && steps < 600) {
             window_->navigation()->step(1); // the workstation keeps flying while it serves
@@ -297,16 +298,17 @@ private slots:
                 row.clear();
                 for (int col = 0; col < table->columnCount(); ++col)
                     row << table->item(0, col)->text();
+                tip = table->item(0, 0)->toolTip();
             }
         }
         QVERIFY2(bestRate > 0.0, "the viewer table showed a frame rate");
-        QCOMPARE(row.size(), 7);
+        QCOMPARE(row.size(), 6);
         QCOMPARE(row[0], QString("#1 tester"));
         QCOMPARE(row[1], QString("png")); // the panel's codec, not the jpeg the client asked
-        QCOMPARE(row[2], QString("240x288 (half)"));
+        QCOMPARE(row[2], QString("240x288"));
         QVERIFY(row[4].toInt() > 0);
         QVERIFY(row[5].toDouble() > 0.0);
-        QVERIFY2(row[6].startsWith("127.0.0.1:"), qPrintable(row[6]));
+        QVERIFY2(tip.contains(" at 127.0.0.1:") && tip.contains("half frames"), qPrintable(tip));
         QCOMPARE(client.state(), QProcess::NotRunning);
         QCOMPARE(client.exitStatus(), QProcess::NormalExit);
         QCOMPARE(client.exitCode(), 0);

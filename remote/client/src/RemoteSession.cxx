@@ -3,6 +3,7 @@
 
 #include "wvc/client/DisplayQueue.h"
 #include "wvc/client/FrameDecoder.h"
+#include "wvc/protocol/Wire.h"
 
 namespace wvc {
 
@@ -227,6 +228,7 @@ void RemoteSession::onFrameShown(DecodedFramePtr frame) {
     stats_.serverComposeMsTotal += info.composeMs;
     stats_.serverEncodeMsTotal += info.encodeMs;
     (info.size == FrameSize::Full ? stats_.fullFrames : stats_.halfFrames)++;
+    ++stats_.codecFrames[protocol::codecWireName(info.codec)];
     auto play = plays_.find(info.commandSeq);
     if (play != plays_.end()) {
         ++play->second.shown;

@@ -29,6 +29,7 @@ std::string SessionStats::toJson() const {
     j["series_wait_s"] = seriesWaitS;
     j["full_frames"] = fullFrames;
     j["half_frames"] = halfFrames;
+    j["codec_frames"] = codecFrames;
     j["mean_decode_ms"] = decodeMsTotal / shown;
     j["mean_server_render_ms"] = serverRenderMsTotal / shown;
     j["mean_server_compose_ms"] = serverComposeMsTotal / shown;

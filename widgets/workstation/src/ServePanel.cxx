@@ -63,7 +63,8 @@ QString frameSizeText(const ViewerStatus& v) {
     const QString mode = QString::fromStdString(v.sizeMode);
     if (v.frameWidth <= 0)
         return mode;
-    return QString("%1x%2 (%3)").arg(v.frameWidth).arg(v.frameHeight).arg(mode);
+    const QString size = QString("%1x%2").arg(v.frameWidth).arg(v.frameHeight);
+    return mode == "auto" ? size + " auto" : size; // full and half are plain from the size
 }
 } // namespace
 
@@ -145,17 +146,17 @@ void ServePanel::buildViewerSettings(QFormLayout* form) {
 }
 
 void ServePanel::buildViewerTable() {
-    viewers_ = new QTableWidget(0, 7);
+    // Six narrow columns fit the dock's default width; the address is in every cell's tooltip.
+    viewers_ = new QTableWidget(0, 6);
     viewers_->setObjectName("viewerTable");
-    viewers_->setHorizontalHeaderLabels({tr("Viewer"), tr("Codec"), tr("Frame size"),
-                                         tr("Frames/s"), tr("Frames"), tr("KiB/frame"),
-                                         tr("Address")});
+    viewers_->setHorizontalHeaderLabels(
+        {tr("Viewer"), tr("Codec"), tr("Size"), tr("fps"), tr("Frames"), tr("KiB/frame")});
     viewers_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     viewers_->horizontalHeader()->setStretchLastSection(true);
     viewers_->verticalHeader()->hide();
     viewers_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     viewers_->setSelectionMode(QAbstractItemView::NoSelection);
-    viewers_->setToolTip(tr("Frames/s over the last %1 s; KiB/frame over the last %2 frames")
+    viewers_->setToolTip(tr("fps over the last %1 s; KiB/frame over the last %2 frames")
                              .arg(ViewerStatus::kRateWindowSeconds)
                              .arg(ViewerStatus::kRecentFrames));
 }
@@ -293,11 +294,12 @@ void ServePanel::refreshViewers() {
                                    frameSizeText(v),
                                    QString::number(v.framesPerSecond, 'f', 1),
                                    QString::number(v.framesSent),
-                                   QString::number(v.bytesPerFrame / 1024.0, 'f', 1),
-                                   QString::fromStdString(v.peer)};
+                                   QString::number(v.bytesPerFrame / 1024.0, 'f', 1)};
         for (int col = 0; col < cells.size(); ++col) {
             auto* item = new QTableWidgetItem(cells[col]);
-            item->setToolTip(tr("viewer %1 at %2").arg(who, QString::fromStdString(v.peer)));
+            item->setToolTip(
+                tr("viewer %1 at %2, %3 frames")
+                    .arg(who, QString::fromStdString(v.peer), QString::fromStdString(v.sizeMode)));
             if (col >= 3 && col <= 5)
                 item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             viewers_->setItem(row, col, item);

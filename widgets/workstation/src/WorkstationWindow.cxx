@@ -169,7 +169,27 @@ void WorkstationWindow::buildToolBar() {
 }
 
 void WorkstationWindow::buildMenus() {
-    QMenu* file = menuBar()->addMenu(tr("&File"));
+    buildFileMenu(menuBar()->addMenu(tr("&File")));
+    buildNavigateMenu(menuBar()->addMenu(tr("&Navigate")));
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(
+        tr("Window/level: &colon (W1500 L-600)"), this,
+        [this] { setPreset(WindowLevelPreset::Colon); }, QKeySequence(Qt::Key_1));
+    view->addAction(
+        tr("Window/level: &abdomen (W400 L40)"), this,
+        [this] { setPreset(WindowLevelPreset::Abdomen); }, QKeySequence(Qt::Key_2));
+    buildLookMenu(view);
+    view->addSeparator();
+    view->addAction(serve_->toggleViewAction());
+    serve_->toggleViewAction()->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard shortcuts"), this, &WorkstationWindow::showShortcuts,
+                    QKeySequence::HelpContents);
+}
+
+void WorkstationWindow::buildFileMenu(QMenu* file) {
     file->addAction(
         tr("Open &scan file..."), this, [this] { chooseAndOpen(false); }, QKeySequence::Open);
     file->addAction(
@@ -189,8 +209,9 @@ void WorkstationWindow::buildMenus() {
         QKeySequence(tr("Ctrl+Alt+E")));
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+}
 
-    QMenu* nav = menuBar()->addMenu(tr("&Navigate"));
+void WorkstationWindow::buildNavigateMenu(QMenu* nav) {
     auto* play = nav->addAction(tr("&Play / pause"), navigation_,
                                 &NavigationController::togglePlaying, QKeySequence(Qt::Key_Space));
     nav->addAction(tr("&Direction forward / backward"), navigation_,
@@ -219,22 +240,6 @@ void WorkstationWindow::buildMenus() {
                    QKeySequence(Qt::Key_R));
     connect(navigation_, &NavigationController::playingChanged, play,
             [play](bool on) { play->setText(on ? tr("&Pause") : tr("&Play")); });
-
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(
-        tr("Window/level: &colon (W1500 L-600)"), this,
-        [this] { setPreset(WindowLevelPreset::Colon); }, QKeySequence(Qt::Key_1));
-    view->addAction(
-        tr("Window/level: &abdomen (W400 L40)"), this,
-        [this] { setPreset(WindowLevelPreset::Abdomen); }, QKeySequence(Qt::Key_2));
-    buildLookMenu(view);
-    view->addSeparator();
-    view->addAction(serve_->toggleViewAction());
-    serve_->toggleViewAction()->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
-
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&Keyboard shortcuts"), this, &WorkstationWindow::showShortcuts,
-                    QKeySequence::HelpContents);
 }
 
 void WorkstationWindow::openPath(const QString& path) {

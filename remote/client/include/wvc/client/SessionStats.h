@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,8 @@ struct SessionStats {
     std::vector<double> seriesWaitS; ///< per play series: request sent -> first frame shown
     double decodeMsTotal = 0.0;
     double serverRenderMsTotal = 0.0, serverComposeMsTotal = 0.0, serverEncodeMsTotal = 0.0;
-    std::size_t fullFrames = 0, halfFrames = 0; ///< shown frames by size
+    std::size_t fullFrames = 0, halfFrames = 0;     ///< shown frames by size
+    std::map<std::string, std::size_t> codecFrames; ///< shown frames by codec wire name
 
     double fps() const { return elapsedS > 0 ? framesShown / elapsedS : 0.0; }
     double meanWaitS() const;

@@ -65,6 +65,8 @@ private:
     void buildViews();
     void buildWelcome();
     void buildMenus();
+    void buildFileMenu(QMenu* file);
+    void buildNavigateMenu(QMenu* nav);
     void buildToolBar();
     void showStudy(std::shared_ptr<const Study> study, const QString& folder);
     void refresh(const NavigationState& state);
