@@ -122,7 +122,7 @@ std::string separationShortfall(const json& results) {
     std::snprintf(buf, sizeof buf,
                   "In the sweep below the gain stays within %.1f-%.1f%% over JPEG quality 50-90 "
                   "and centerline widths 1 px to 2x, and falls to %.1f%% with 4:4:4 chroma: it is "
-                  "mostly the burnt-in green centerline losing its colour to 4:2:0 chroma "
+                  "mostly the burnt-in cyan centerline losing its colour to 4:2:0 chroma "
                   "subsampling, so it scales with the centerline's length in the frame.",
                   low, high, full);
     double ceiling = 0;

@@ -5,6 +5,7 @@
 #include "wvc/core/Error.h"
 #include "wvc/rendering/ColonTransferFunction.h"
 #include "wvc/rendering/DistanceFieldRayCastMapper.h"
+#include "wvc/rendering/NavigationMarkColors.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -51,7 +52,9 @@ vtkSmartPointer<vtkActor> makeCenterlineActor(vtkPolyData* line) {
     mapper->ScalarVisibilityOff(); // the path's radius array must not colour it
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(0.1, 1.0, 0.2);
+    constexpr OverlayColor c = NavigationMarkColors::kCenterline;
+    actor->GetProperty()->SetColor(NavigationMarkColors::unit(c.r), NavigationMarkColors::unit(c.g),
+                                   NavigationMarkColors::unit(c.b));
     actor->GetProperty()->SetLineWidth(3.0);
     actor->GetProperty()->LightingOff();
     actor->SetVisibility(false);

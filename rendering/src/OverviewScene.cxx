@@ -1,6 +1,7 @@
 #include "wvc/rendering/OverviewScene.h"
 
 #include "wvc/core/Error.h"
+#include "wvc/rendering/NavigationMarkColors.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -98,16 +99,23 @@ void OverviewScene::buildPolydataOverlays() {
     lineMapper->SetInputData(poly);
     centerline_ = vtkSmartPointer<vtkActor>::New();
     centerline_->SetMapper(lineMapper);
-    centerline_->GetProperty()->SetColor(1.0, 0.86, 0.0);
+    constexpr OverlayColor path = NavigationMarkColors::kCenterline;
+    centerline_->GetProperty()->SetColor(NavigationMarkColors::unit(path.r),
+                                         NavigationMarkColors::unit(path.g),
+                                         NavigationMarkColors::unit(path.b));
     centerline_->GetProperty()->SetLineWidth(2.0);
     centerline_->GetProperty()->LightingOff();
     markerSource_ = vtkSmartPointer<vtkSphereSource>::New();
-    markerSource_->SetRadius(std::max(1.5, radius_ / 40.0));
+    markerSource_->SetRadius(
+        std::max(1.5, radius_ / 25.0)); // about the lumen: shows through the wall
     vtkNew<vtkPolyDataMapper> markerMapper;
     markerMapper->SetInputConnection(markerSource_->GetOutputPort());
     marker_ = vtkSmartPointer<vtkActor>::New();
     marker_->SetMapper(markerMapper);
-    marker_->GetProperty()->SetColor(1.0, 0.15, 0.15);
+    constexpr OverlayColor cam = NavigationMarkColors::kOverviewCamera;
+    marker_->GetProperty()->SetColor(NavigationMarkColors::unit(cam.r),
+                                     NavigationMarkColors::unit(cam.g),
+                                     NavigationMarkColors::unit(cam.b));
     centerline_->VisibilityOff();
     marker_->VisibilityOff();
     renderer_->AddActor(centerline_);

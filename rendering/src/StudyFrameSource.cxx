@@ -3,6 +3,7 @@
 #include "CenterlineVisibility.h"
 #include "ViewCanvas.h"
 #include "wvc/core/Error.h"
+#include "wvc/rendering/NavigationMarkColors.h"
 #include "wvc/rendering/OverviewScene.h"
 
 #include <vtkCamera.h>
@@ -17,9 +18,9 @@
 namespace wvc {
 
 namespace {
-constexpr OverlayColor kCenterlineColor{0, 220, 255, 255}; ///< cyan: stands out on pink walls
-constexpr OverlayColor kSliceMarkerColor{255, 220, 0, 255};
-constexpr OverlayColor kOverviewMarkerColor{60, 255, 60, 255};
+constexpr OverlayColor kCenterlineColor = NavigationMarkColors::kCenterline;
+constexpr OverlayColor kSliceMarkerColor = NavigationMarkColors::kSliceCamera;
+constexpr OverlayColor kOverviewMarkerColor = NavigationMarkColors::kOverviewCamera;
 /// How far behind the wall's depth a centerline point may lie and still count as visible.
 constexpr double kDepthToleranceMm = 0.75;
 

@@ -8,6 +8,7 @@
 
 #include "wvc/rendering/DistanceFieldRayCastMapper.h"
 #include "wvc/rendering/EndoscopicScene.h"
+#include "wvc/rendering/NavigationMarkColors.h"
 
 #include <vtkMatrix4x4.h>
 #include <vtkRenderer.h>
@@ -159,7 +160,9 @@ bool centerlineNear(const RgbFrame& f, int x, int y, int radius) {
             if (px < 0 || py < 0 || px >= f.width || py >= f.height)
                 continue;
             const std::uint8_t* c = f.at(px, py);
-            if (c[1] > 200 && c[0] < 100 && c[2] < 120) // the centerline's green
+            constexpr OverlayColor k = NavigationMarkColors::kCenterline;
+            if (std::abs(c[0] - k.r) < 60 && std::abs(c[1] - k.g) < 60 &&
+                std::abs(c[2] - k.b) < 60) // the centerline's colour, unlit
                 return true;
         }
     return false;

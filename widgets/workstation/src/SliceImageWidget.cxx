@@ -1,5 +1,7 @@
 #include "wvc/workstation/SliceImageWidget.h"
 
+#include "wvc/rendering/NavigationMarkColors.h"
+
 #include <QMouseEvent>
 #include <QPainter>
 
@@ -47,7 +49,8 @@ void SliceImageWidget::paintEvent(QPaintEvent*) {
         p.setRenderHint(QPainter::Antialiasing, true);
         const double s = r.width() / image_.width();
         const QPointF c(r.x() + marker_.x() * s, r.y() + marker_.y() * s);
-        p.setPen(QPen(QColor(255, 220, 0), 1.5));
+        constexpr OverlayColor cam = NavigationMarkColors::kSliceCamera;
+        p.setPen(QPen(QColor(cam.r, cam.g, cam.b), 1.5));
         p.drawLine(QPointF(c.x() - 8, c.y()), QPointF(c.x() - 3, c.y()));
         p.drawLine(QPointF(c.x() + 3, c.y()), QPointF(c.x() + 8, c.y()));
         p.drawLine(QPointF(c.x(), c.y() - 8), QPointF(c.x(), c.y() - 3));
