@@ -44,6 +44,10 @@ nlohmann::json runDragExperiment(PaperHarness& h, const PaperOptions& o);
 /// Table 4: live rendering fps with and without the distance field, per view and size.
 nlohmann::json runRenderExperiment(PaperHarness& h, const PaperOptions& o);
 
+/// The acceptance figures of issue 7 from one run's results, as report lines: a table of
+/// measured against target, and for each figure that falls short why, from the run's own
+/// sweeps (PaperBenchAcceptance.cxx).
+std::string paperAcceptance(const nlohmann::json& results);
 /// Writes report.md and the PNG plots into o.outDir from the results.
 void writePaperReport(const nlohmann::json& results, const PaperOptions& o);
 /// Draws the plots (PaperBenchPlots.cxx); returns the file names written.

@@ -196,9 +196,6 @@ void sensitivitySection(std::ostringstream& r, const json& latency, const json& 
 
 } // namespace
 
-/// The acceptance figures of issue 7 (ratios from this run), as report lines.
-std::string paperAcceptance(const json& results);
-
 void writePaperReport(const json& results, const PaperOptions& o) {
     std::ostringstream r;
     const json& m = results["machine"];

@@ -9,6 +9,11 @@ wvc_add_test(NAME test_paper_link LABEL remote
   LIBS wvc_core Qt5::Core Qt5::Network GTest::gtest TIMEOUT 60)
 target_include_directories(test_paper_link PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 
+wvc_add_test(NAME test_paper_acceptance LABEL unit
+  SOURCES test_paper_acceptance.cxx ${CMAKE_SOURCE_DIR}/bench/PaperBenchAcceptance.cxx
+  LIBS wvc_server wvc_client nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(test_paper_acceptance PRIVATE ${CMAKE_SOURCE_DIR}/bench)
+
 if(TARGET wvc_rendering)
   wvc_add_test(NAME test_paper_bench_smoke LABEL app SOURCES test_paper_bench_smoke.cxx
     LIBS nlohmann_json::nlohmann_json GTest::gtest TIMEOUT 300
