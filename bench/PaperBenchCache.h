@@ -23,6 +23,7 @@ class CachedFrameSource : public FrameSource {
 public:
     CachedFrameSource(std::unique_ptr<FrameSource> inner, int samples);
     int cameraCount() const override { return inner_->cameraCount(); }
+    std::vector<bool> cameraStops() const override { return inner_->cameraStops(); }
     ComposedFrame render(const NavigationState& state, FrameSize size, ViewType mainView) override;
 
     /// Renders (if missing) the frame of every sample for this size and main view.

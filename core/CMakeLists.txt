@@ -2,6 +2,7 @@
 # RGB images, overlay vectors, frame layout, atomic file writes. No VTK, no Qt.
 add_library(wvc_core STATIC
   src/AtomicFile.cxx
+  src/CenterlineStops.cxx
   src/FrameLayout.cxx
   src/NavigationState.cxx)
 target_include_directories(wvc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

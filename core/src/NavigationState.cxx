@@ -13,6 +13,14 @@ bool stepAlongCenterline(NavigationState& s, int cameraCount) {
     return true;
 }
 
+bool stepAlongCenterline(NavigationState& s, const CenterlineStops& stops) {
+    const int next = stops.nextStop(s.cameraIndex, s.direction);
+    if (next < 0)
+        return false;
+    s.cameraIndex = next;
+    return true;
+}
+
 void jumpToCamera(NavigationState& s, int index, int cameraCount) {
     s.cameraIndex = std::clamp(index, 0, std::max(0, cameraCount - 1));
 }

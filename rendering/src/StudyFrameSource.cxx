@@ -70,6 +70,14 @@ int StudyFrameSource::cameraCount() const {
     return static_cast<int>(study_.path.size());
 }
 
+std::vector<bool> StudyFrameSource::cameraStops() const {
+    std::vector<bool> stops(study_.path.size());
+    const CenterlineStops s = centerlineStops(study_);
+    for (int i = 0; i < s.cameraCount(); ++i)
+        stops[static_cast<std::size_t>(i)] = s.isStop(i);
+    return stops;
+}
+
 void StudyFrameSource::setSkipping(bool on) {
     endoscopic_->setSkipping(on);
 }

@@ -82,3 +82,33 @@ TEST(AtomicFile, ReplacesWholeFileAndLeavesNoTemporary) {
                  wvc::IoError);
     fs::remove_all(dir);
 }
+
+TEST(CenterlineStops, NextStopPassesOverBridgeCameras) {
+    wvc::CenterlineStops stops({true, true, false, false, true, false});
+    EXPECT_EQ(stops.cameraCount(), 6);
+    EXPECT_EQ(stops.skippedCount(), 3);
+    EXPECT_EQ(stops.nextStop(1, 1), 4);
+    EXPECT_EQ(stops.nextStop(4, -1), 1);
+    EXPECT_EQ(stops.nextStop(4, 1), -1) << "camera 5 is no stop: the path ends at 4";
+    EXPECT_EQ(stops.nextStop(0, -1), -1);
+    EXPECT_FALSE(stops.isStop(2));
+    EXPECT_FALSE(stops.isStop(6)) << "out of range";
+    wvc::NavigationState s;
+    s.cameraIndex = 1;
+    EXPECT_TRUE(wvc::stepAlongCenterline(s, stops));
+    EXPECT_EQ(s.cameraIndex, 4);
+    EXPECT_FALSE(wvc::stepAlongCenterline(s, stops));
+    EXPECT_EQ(s.cameraIndex, 4) << "unchanged at the end";
+    s.direction = -1;
+    EXPECT_TRUE(wvc::stepAlongCenterline(s, stops));
+    EXPECT_EQ(s.cameraIndex, 1);
+}
+
+TEST(CenterlineStops, EveryCameraIsAStopByDefaultOrWhenNoneIs) {
+    const wvc::CenterlineStops all(4);
+    EXPECT_EQ(all.skippedCount(), 0);
+    EXPECT_EQ(all.nextStop(0, 1), 1);
+    const wvc::CenterlineStops none({false, false, false});
+    EXPECT_EQ(none.skippedCount(), 0) << "a path wholly outside the lumen is still flown";
+    EXPECT_EQ(none.nextStop(0, 1), 1);
+}

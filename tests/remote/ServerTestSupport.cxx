@@ -17,8 +17,10 @@ namespace wvc::test {
 
 using namespace protocol;
 
-FakeFrameSource::FakeFrameSource(int cameraCount, std::shared_ptr<FakeStats> stats)
-    : cameraCount_(cameraCount), stats_(std::move(stats)), thread_(QThread::currentThread()) {}
+FakeFrameSource::FakeFrameSource(int cameraCount, std::shared_ptr<FakeStats> stats,
+                                 std::vector<bool> stops)
+    : cameraCount_(cameraCount), stats_(std::move(stats)), stops_(std::move(stops)),
+      thread_(QThread::currentThread()) {}
 
 ComposedFrame FakeFrameSource::render(const NavigationState& state, FrameSize size,
                                       ViewType mainView) {
@@ -53,10 +55,11 @@ ServerLimits ServerFixture::testLimits() {
     return limits;
 }
 
-ServerFixture::ServerFixture(int cameraCount, ServerLimits limits, bool shareNetworkThread) {
+ServerFixture::ServerFixture(int cameraCount, ServerLimits limits, bool shareNetworkThread,
+                             std::vector<bool> stops) {
     auto stats = stats_;
-    const auto factory = [cameraCount, stats] {
-        return std::make_unique<FakeFrameSource>(cameraCount, stats);
+    const auto factory = [cameraCount, stats, stops] {
+        return std::make_unique<FakeFrameSource>(cameraCount, stats, stops);
     };
     networkThread_.start();
     anchor_ = new QObject;

@@ -36,13 +36,16 @@ struct FakeStats {
 /// for full size, blue = 40 * main view), one marker overlay at the camera index.
 class FakeFrameSource : public FrameSource {
 public:
-    FakeFrameSource(int cameraCount, std::shared_ptr<FakeStats> stats);
+    FakeFrameSource(int cameraCount, std::shared_ptr<FakeStats> stats,
+                    std::vector<bool> stops = {});
     int cameraCount() const override { return cameraCount_; }
+    std::vector<bool> cameraStops() const override { return stops_; }
     ComposedFrame render(const NavigationState& state, FrameSize size, ViewType mainView) override;
 
 private:
     int cameraCount_;
     std::shared_ptr<FakeStats> stats_;
+    std::vector<bool> stops_;
     QThread* thread_;
 };
 
@@ -51,8 +54,9 @@ class ServerFixture {
 public:
     /// `shareNetworkThread`: the RenderWorker runs on the server's own thread (the
     /// workstation's mode) instead of a render thread of its own.
+    /// `stops`: the source's cameraStops() (empty: every camera).
     explicit ServerFixture(int cameraCount = 60, ServerLimits limits = testLimits(),
-                           bool shareNetworkThread = false);
+                           bool shareNetworkThread = false, std::vector<bool> stops = {});
     QThread* networkThread() { return &networkThread_; }
     ~ServerFixture();
     static ServerLimits testLimits();

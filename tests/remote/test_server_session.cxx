@@ -245,3 +245,31 @@ TEST(ServerSession, RenderWorkerFactoryFailureIsReported) {
                  RenderingError);
     EXPECT_THROW(RenderWorker([] { return std::unique_ptr<FrameSource>(); }), RenderingError);
 }
+
+TEST(ServerSession, PlayPassesOverCamerasThatAreNotStops) {
+    // Cameras 3..9 lie on a bridge across a collapsed segment, 15..19 cut through the wall
+    // at the end: a series goes 1, 2, 10, 11, 12 and the path ends at camera 14.
+    std::vector<bool> stops(20, true);
+    for (int i = 3; i <= 9; ++i)
+        stops[size_t(i)] = false;
+    for (int i = 15; i < 20; ++i)
+        stops[size_t(i)] = false;
+    ServerFixture server(20, ServerFixture::testLimits(), false, stops);
+    TestClient c;
+    c.connect(server.port(), server.token());
+    CommandDone done;
+    c.collect(c.send(simple(CommandKind::Refresh)), &done);
+    std::vector<Frame> series = c.collect(c.send(play(5)), &done);
+    ASSERT_EQ(series.size(), 5u);
+    const int expected[] = {1, 2, 10, 11, 12};
+    for (int k = 0; k < 5; ++k) {
+        EXPECT_EQ(series[size_t(k)].cameraIndex, expected[k]) << k;
+        EXPECT_EQ(rawRed(series[size_t(k)]), expected[k]) << "rendered at that camera";
+    }
+    EXPECT_EQ(done.cameraIndex, 12);
+    series = c.collect(c.send(play(5)), &done);
+    ASSERT_EQ(series.size(), 2u) << "13 and 14, then no stop is left";
+    EXPECT_EQ(series[1].cameraIndex, 14);
+    EXPECT_TRUE(series[1].flags & kFrameEndOfPath);
+    EXPECT_FALSE(series[0].flags & kFrameEndOfPath);
+}

@@ -192,8 +192,9 @@ TEST(ComposedFrame, TilesFollowTheMainView) {
             const ViewType view = static_cast<ViewType>(v);
             const RgbImage ta = RenderTestSupport::crop(a.image, la.tile(view));
             const RgbImage tb = RenderTestSupport::crop(b.image, lb.tile(view));
-            if (ta.width == tb.width) // small in both frames: same content, maybe moved
+            if (ta.width == tb.width) { // small in both frames: same content, maybe moved
                 EXPECT_GE(RenderTestSupport::psnr(ta, tb), 50.0) << viewTypeName(view);
+            }
             // Each tile shows its own view: it matches that view rendered alone.
             const int side = la.tile(view).width;
             const RgbImage alone = source.renderView(state, view, side, side).image;

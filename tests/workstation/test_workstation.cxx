@@ -355,6 +355,31 @@ private slots:
         QVERIFY2(psnr >= 30.0, qPrintable(QString("screenshot PSNR %1 dB").arg(psnr)));
     }
 
+    void navigationStepsAndPlayPassOverNonStops() {
+        // Cameras 2..5 are a bridge across a collapsed segment; 8 and 9 cut through the wall.
+        NavigationController nav;
+        nav.reset(
+            CenterlineStops({true, true, false, false, false, false, true, true, false, false}));
+        nav.step(1);
+        QCOMPARE(nav.state().cameraIndex, 1);
+        nav.step(1);
+        QCOMPARE(nav.state().cameraIndex, 6); // the next segment, not the wall
+        nav.step(10);
+        QCOMPARE(nav.state().cameraIndex, 7); // the last stop
+        nav.step(-2);
+        QCOMPARE(nav.state().cameraIndex, 1);
+        nav.jumpTo(3); // the slider still reaches every camera
+        QCOMPARE(nav.state().cameraIndex, 3);
+        nav.jumpTo(0);
+        std::vector<int> shown;
+        connect(&nav, &NavigationController::stateChanged, this,
+                [&shown](const NavigationState& st) { shown.push_back(st.cameraIndex); });
+        nav.setSpeed(60.0);
+        nav.setPlaying(true);
+        QTRY_VERIFY_WITH_TIMEOUT(!nav.isPlaying(), 5000);
+        QCOMPARE(shown, (std::vector<int>{1, 6, 7}));
+    }
+
     void cleanupTestCase() { delete window_; }
 };
 

@@ -15,7 +15,7 @@ constexpr int kFullMainSide = 480;
 
 bool CommandPlanner::atEnd(const NavigationState& state) const {
     NavigationState probe = state;
-    return !stepAlongCenterline(probe, cameraCount_);
+    return !stepAlongCenterline(probe, stops_);
 }
 
 FrameJob CommandPlanner::renderJob(const SessionState& s, const Command& c, bool still) const {
@@ -98,7 +98,7 @@ void CommandPlanner::planPlay(SessionState& s, const Command& c) const {
     if (c.direction != 0)
         s.planned.direction = c.direction;
     std::vector<FrameJob> frames;
-    for (int i = 0; i < length && stepAlongCenterline(s.planned, cameraCount_); ++i) {
+    for (int i = 0; i < length && stepAlongCenterline(s.planned, stops_); ++i) {
         changeState(s);
         frames.push_back(renderJob(s, c, false));
     }

@@ -11,8 +11,10 @@ namespace wvc {
 /// @brief Plans the frames and results of commands for one session.
 class CommandPlanner {
 public:
-    CommandPlanner(int cameraCount, int maxPendingFrames)
-        : cameraCount_(cameraCount), maxPendingFrames_(maxPendingFrames) {}
+    /// Plays and the end-of-path flag move between `stops`; a Step command's index is kept.
+    CommandPlanner(CenterlineStops stops, int maxPendingFrames)
+        : stops_(std::move(stops)), cameraCount_(stops_.cameraCount()),
+          maxPendingFrames_(maxPendingFrames) {}
 
     /// Appends the jobs of `command` to `s.jobs` and updates the planned state/settings.
     void plan(SessionState& s, const protocol::Command& command) const;
@@ -35,6 +37,7 @@ private:
     void changeState(SessionState& s) const { s.plannedStateId = s.nextStateId++; }
     bool atEnd(const NavigationState& state) const;
 
+    CenterlineStops stops_;
     int cameraCount_;
     int maxPendingFrames_;
 };

@@ -4,9 +4,9 @@
 
 namespace wvc {
 
-CommandProcessor::CommandProcessor(int cameraCount, int maxPendingFrames,
+CommandProcessor::CommandProcessor(CenterlineStops stops, int maxPendingFrames,
                                    std::shared_ptr<RenderScheduler> scheduler)
-    : planner_(cameraCount, maxPendingFrames), scheduler_(std::move(scheduler)) {
+    : planner_(std::move(stops), maxPendingFrames), scheduler_(std::move(scheduler)) {
     thread_.setObjectName("wvc-commands");
     anchor_ = new QObject;
     anchor_->moveToThread(&thread_);

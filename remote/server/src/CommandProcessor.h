@@ -18,7 +18,7 @@ namespace wvc {
 /// @brief Owns the command thread.
 class CommandProcessor {
 public:
-    CommandProcessor(int cameraCount, int maxPendingFrames,
+    CommandProcessor(CenterlineStops stops, int maxPendingFrames,
                      std::shared_ptr<RenderScheduler> scheduler);
     ~CommandProcessor();
     CommandProcessor(const CommandProcessor&) = delete;

@@ -68,6 +68,10 @@ void RenderWorker::createSource(Factory& factory) {
             if (!source_)
                 throw RenderingError("RenderWorker: the frame source factory returned nothing");
             cameraCount_ = source_->cameraCount();
+            std::vector<bool> stops = source_->cameraStops();
+            stops_ = stops.size() == static_cast<std::size_t>(cameraCount_)
+                         ? CenterlineStops(std::move(stops))
+                         : CenterlineStops(cameraCount_);
             live_->source = source_.get();
         } catch (...) {
             failure = std::current_exception();

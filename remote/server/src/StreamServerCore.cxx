@@ -49,8 +49,8 @@ StreamServerCore::StreamServerCore(ServerConfig config, RenderWorker& worker, QO
             QMetaObject::invokeMethod(
                 target, [this, id, bytes] { deliver(id, *bytes); }, Qt::QueuedConnection);
         });
-    commands_ = std::make_unique<CommandProcessor>(worker_.cameraCount(),
-                                                   config_.limits.maxPendingFrames, scheduler_);
+    commands_ = std::make_unique<CommandProcessor>(worker_.stops(), config_.limits.maxPendingFrames,
+                                                   scheduler_);
     QObject::connect(listener_.get(), &QTcpServer::newConnection, owner_,
                      [this] { acceptPending(); });
 }

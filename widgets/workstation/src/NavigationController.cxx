@@ -14,8 +14,13 @@ NavigationController::NavigationController(QObject* parent)
 }
 
 void NavigationController::reset(int cameraCount) {
+    reset(CenterlineStops(cameraCount));
+}
+
+void NavigationController::reset(const CenterlineStops& stops) {
     setPlaying(false);
-    cameraCount_ = std::max(0, cameraCount);
+    stops_ = stops;
+    cameraCount_ = stops.cameraCount();
     state_ = NavigationState{};
     emit stateChanged(state_);
 }
@@ -46,7 +51,7 @@ void NavigationController::setSpeed(double framesPerSecond) {
 
 void NavigationController::advance() {
     NavigationState next = state_;
-    if (!stepAlongCenterline(next, cameraCount_)) {
+    if (!stepAlongCenterline(next, stops_)) {
         setPlaying(false);
         return;
     }
@@ -55,7 +60,13 @@ void NavigationController::advance() {
 
 void NavigationController::step(int steps) {
     NavigationState next = state_;
-    jumpToCamera(next, state_.cameraIndex + steps * state_.direction, cameraCount_);
+    const int direction = steps < 0 ? -state_.direction : state_.direction;
+    for (int i = 0; i < std::abs(steps); ++i) {
+        const int camera = stops_.nextStop(next.cameraIndex, direction);
+        if (camera < 0)
+            break;
+        next.cameraIndex = camera;
+    }
     commit(next);
 }
 

@@ -31,6 +31,7 @@ class BorrowedFrameSource : public FrameSource {
 public:
     explicit BorrowedFrameSource(FrameSource& source) : source_(source) {}
     int cameraCount() const override { return source_.cameraCount(); }
+    std::vector<bool> cameraStops() const override { return source_.cameraStops(); }
     ComposedFrame render(const NavigationState& s, FrameSize size, ViewType main) override {
         return source_.render(s, size, main);
     }

@@ -319,7 +319,7 @@ void WorkstationWindow::showStudy(std::shared_ptr<const Study> study, const QStr
                                  .arg(folder)
                                  .arg(count)
                                  .arg(views_->study().info.centerlineLengthMm, 0, 'f', 0));
-    navigation_->reset(count);
+    navigation_->reset(centerlineStops(views_->study()));
     delete progress_;
     progress_ = nullptr;
     emit studyOpened(folder);

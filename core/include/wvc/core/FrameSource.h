@@ -8,6 +8,8 @@
 #include "wvc/core/Overlay.h"
 #include "wvc/core/RgbImage.h"
 
+#include <vector>
+
 namespace wvc {
 
 /// @brief A composed frame (paper Fig. 3a) and its vector overlays, with the time spent.
@@ -25,6 +27,8 @@ public:
     virtual ~FrameSource() = default;
     /// Number of camera positions on the centerline (>= 2).
     virtual int cameraCount() const = 0;
+    /// Which cameras a fly-through stops at (CenterlineStops): empty, the default, means all.
+    virtual std::vector<bool> cameraStops() const { return {}; }
     /// Renders the six views for `state` and composes them for `size` and `mainView`.
     virtual ComposedFrame render(const NavigationState& state, FrameSize size,
                                  ViewType mainView) = 0;

@@ -3,6 +3,8 @@
 /// @brief Where a viewer is in the fly-through: a small value type saved per frame so that the
 /// server can roll back exactly (paper section 4), plus the pure state transitions.
 
+#include "wvc/core/CenterlineStops.h"
+
 #include <cstdint>
 
 namespace wvc {
@@ -43,6 +45,9 @@ inline float degreesPerDragPixel(int mainSide) {
 /// One step along the centerline in the state's direction, clamped to [0, cameraCount-1].
 /// Returns false (state unchanged) at the end of the path.
 bool stepAlongCenterline(NavigationState& s, int cameraCount);
+/// One step to the next stop in the state's direction (over the cameras on a bridge across a
+/// collapsed segment). Returns false (state unchanged) when there is no further stop.
+bool stepAlongCenterline(NavigationState& s, const CenterlineStops& stops);
 /// Jumps to a camera index, clamped.
 void jumpToCamera(NavigationState& s, int index, int cameraCount);
 /// Applies a rotate drag of (dx, dy) frame pixels: look-around for the endoscopic view

@@ -3,6 +3,8 @@
 /// @brief A prepared study in memory: what preparation produces and what rendering and the
 /// server consume. On disk it is the study folder (StudyFolder.h).
 
+#include "wvc/core/CenterlineStops.h"
+
 #include <vtkImageData.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -50,5 +52,16 @@ struct Study {
     std::vector<CenterlinePoint> path;       ///< camera positions, rectum first
     StudyInfo info;
 };
+
+/// The fly-through's stops: every camera inside the lumen (radius above zero). The cameras
+/// of a straight bridge across a collapsed segment, or of a corner the smoothed path cuts
+/// through the wall, are passed over when playing and stepping.
+inline CenterlineStops centerlineStops(const Study& study) {
+    std::vector<bool> stops;
+    stops.reserve(study.path.size());
+    for (const CenterlinePoint& p : study.path)
+        stops.push_back(p.radiusMm > 0.0);
+    return CenterlineStops(std::move(stops));
+}
 
 } // namespace wvc

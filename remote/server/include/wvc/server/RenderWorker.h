@@ -37,6 +37,8 @@ public:
     void post(Task task);
     /// The FrameSource's camera count, read once at start.
     int cameraCount() const { return cameraCount_; }
+    /// The FrameSource's fly-through stops, read once at start.
+    const CenterlineStops& stops() const { return stops_; }
     /// True when the worker runs its own thread.
     bool ownsThread() const { return ownThread_ != nullptr; }
 
@@ -52,6 +54,7 @@ private:
     };
     std::shared_ptr<Live> live_ = std::make_shared<Live>();
     int cameraCount_ = 0;
+    CenterlineStops stops_;
 };
 
 } // namespace wvc

@@ -18,8 +18,12 @@ class NavigationController : public QObject {
 public:
     explicit NavigationController(QObject* parent = nullptr);
 
-    /// Resets to the rectum end of a path with `cameraCount` positions (0 = no study).
+    /// Resets to the rectum end of a path with `cameraCount` positions (0 = no study), all
+    /// of them stops.
     void reset(int cameraCount);
+    /// Resets to the rectum end; playing and stepping move between `stops` (over the cameras
+    /// on bridges across collapsed segments), the slider's jumpTo reaches every camera.
+    void reset(const CenterlineStops& stops);
     const NavigationState& state() const { return state_; }
     int cameraCount() const { return cameraCount_; }
     bool isPlaying() const;
@@ -30,6 +34,7 @@ public slots:
     void setPlaying(bool playing);
     void togglePlaying() { setPlaying(!isPlaying()); }
     void setSpeed(double framesPerSecond);
+    /// Moves `steps` stops in the viewing direction (negative: against it), up to the ends.
     void step(int steps);
     void jumpTo(int cameraIndex);
     void setForward(bool forward);
@@ -49,6 +54,7 @@ private:
 
     NavigationState state_;
     int cameraCount_ = 0;
+    CenterlineStops stops_;
     double framesPerSecond_ = 5.0;
     QTimer* timer_;
 };
