@@ -358,12 +358,15 @@ private slots:
     void navigationStepsAndPlayPassOverNonStops() {
         // Cameras 2..5 are a bridge across a collapsed segment; 8 and 9 cut through the wall.
         NavigationController nav;
+        QSignalSpy passed(&nav, &NavigationController::passedOver);
         nav.reset(
             CenterlineStops({true, true, false, false, false, false, true, true, false, false}));
         nav.step(1);
         QCOMPARE(nav.state().cameraIndex, 1);
         nav.step(1);
         QCOMPARE(nav.state().cameraIndex, 6); // the next segment, not the wall
+        QCOMPARE(passed.count(), 1);
+        QCOMPARE(passed.takeFirst().at(0).toInt(), 4);
         nav.step(10);
         QCOMPARE(nav.state().cameraIndex, 7); // the last stop
         nav.step(-2);

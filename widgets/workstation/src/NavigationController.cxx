@@ -55,19 +55,26 @@ void NavigationController::advance() {
         setPlaying(false);
         return;
     }
+    const int passed = std::abs(next.cameraIndex - state_.cameraIndex) - 1;
     commit(next);
+    if (passed > 0)
+        emit passedOver(passed);
 }
 
 void NavigationController::step(int steps) {
     NavigationState next = state_;
     const int direction = steps < 0 ? -state_.direction : state_.direction;
+    int passed = 0;
     for (int i = 0; i < std::abs(steps); ++i) {
         const int camera = stops_.nextStop(next.cameraIndex, direction);
         if (camera < 0)
             break;
+        passed += std::abs(camera - next.cameraIndex) - 1;
         next.cameraIndex = camera;
     }
     commit(next);
+    if (passed > 0)
+        emit passedOver(passed);
 }
 
 void NavigationController::jumpTo(int cameraIndex) {

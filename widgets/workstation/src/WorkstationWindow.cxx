@@ -72,6 +72,10 @@ WorkstationWindow::WorkstationWindow(QWidget* parent)
                   : WindowLevelPreset::Colon;
     restoreTransferFunctionPreset();
     connect(navigation_, &NavigationController::stateChanged, this, &WorkstationWindow::refresh);
+    connect(navigation_, &NavigationController::passedOver, this, [this](int cameras) {
+        statusBar()->showMessage(
+            tr("Jumped %1 positions outside the lumen (a collapsed segment)").arg(cameras), 4000);
+    });
     connect(opener_, &StudyOpener::progress, this, &WorkstationWindow::onProgress);
     connect(opener_, &StudyOpener::opened, this, &WorkstationWindow::showStudy);
     connect(opener_, &StudyOpener::failed, this, &WorkstationWindow::fail);

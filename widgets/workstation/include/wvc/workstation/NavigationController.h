@@ -47,6 +47,8 @@ public slots:
 signals:
     void stateChanged(const wvc::NavigationState& state);
     void playingChanged(bool playing);
+    /// A play or step went over `cameras` positions that are not stops (a collapsed segment).
+    void passedOver(int cameras);
 
 private:
     void advance();
