@@ -122,6 +122,8 @@ int run(const Arguments& a) {
                   << (r.summary.empty() ? "" : ", ") << r.summary << std::endl;
     };
     wvc::Study study = wvc::prepareStudy(a.input, options);
+    for (const std::string& note : study.info.notes) // what preparation decided, and why
+        std::cout << "note: " << note << std::endl;
     const auto start = std::chrono::steady_clock::now();
     wvc::StudyFolder::write(a.studyDir, study);
     const double writeS =

@@ -123,6 +123,7 @@ TEST_F(PrepareApp, SmallPhantomPreparesThenReusesThenForces) {
     for (const char* s : stages)
         EXPECT_NE(r.out.find(s), std::string::npos) << s << " in\n" << r.out;
     EXPECT_NE(r.out.find(dir), std::string::npos) << "says where the study is";
+    EXPECT_NE(r.out.find("note: kept 1 of "), std::string::npos) << "prints preparation's notes";
     EXPECT_EQ(listDir(dir),
               (std::vector<std::string>{"centerline.csv", "centerline.vtp", "colon.vtp", "ct.vti",
                                         "distance.vti", "lumen.vti", "study.json"}));

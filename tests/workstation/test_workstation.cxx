@@ -125,6 +125,19 @@ private slots:
         QVERIFY(window_->views());
         QCOMPARE(window_->navigation()->cameraCount(), window_->views()->study().info.cameraCount);
         QCOMPARE(window_->navigation()->state().cameraIndex, 0);
+        // File > Study information names the grid, the centerline and preparation's notes.
+        const StudyInfo& info = window_->views()->study().info;
+        const QString text = window_->studyInfoText();
+        QVERIFY2(text.contains(QString("%1 camera positions").arg(info.cameraCount)),
+                 qPrintable(text));
+        QVERIFY2(text.contains(QString("%1 x %2 x %3 voxels")
+                                   .arg(info.dims[0])
+                                   .arg(info.dims[1])
+                                   .arg(info.dims[2])),
+                 qPrintable(text));
+        QVERIFY(!info.notes.empty());
+        for (const std::string& note : info.notes)
+            QVERIFY2(text.contains(QString::fromStdString(note)), note.c_str());
     }
 
     void playingTenFramesMovesEveryViewInStep() {

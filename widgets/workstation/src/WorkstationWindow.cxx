@@ -211,6 +211,10 @@ void WorkstationWindow::buildFileMenu(QMenu* file) {
     file->addAction(
         tr("Export fly-through &sequence..."), exporter_, [this] { exporter_->exportSequence(); },
         QKeySequence(tr("Ctrl+Alt+E")));
+    file->addAction(
+        tr("Study &information..."), this,
+        [this] { QMessageBox::information(this, tr("Study information"), studyInfoText()); },
+        QKeySequence(tr("Ctrl+I")));
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 }
@@ -419,6 +423,32 @@ void WorkstationWindow::showShortcuts() {
             "<tr><td><b>click</b></td><td>jump to the nearest centerline position (slices, "
             "overview)</td></tr></table>";
     QMessageBox::information(this, tr("Keyboard shortcuts"), text);
+}
+
+QString WorkstationWindow::studyInfoText() const {
+    if (!views_)
+        return tr("No study open.");
+    const StudyInfo& info = views_->study().info;
+    QString text = tr("%1\n%2 x %3 x %4 voxels of %5 x %6 x %7 mm\n%8 camera positions, %9 mm "
+                      "of centerline, %10 segment(s)")
+                       .arg(studyFolder_)
+                       .arg(info.dims[0])
+                       .arg(info.dims[1])
+                       .arg(info.dims[2])
+                       .arg(info.spacingMm[0], 0, 'g', 3)
+                       .arg(info.spacingMm[1], 0, 'g', 3)
+                       .arg(info.spacingMm[2], 0, 'g', 3)
+                       .arg(info.cameraCount)
+                       .arg(info.centerlineLengthMm, 0, 'f', 0)
+                       .arg(info.segments);
+    const int skipped = centerlineStops(views_->study()).skippedCount();
+    if (skipped > 0)
+        text += tr("\n%1 positions outside the lumen are jumped over when playing").arg(skipped);
+    if (!info.source.empty())
+        text += tr("\nPrepared from %1").arg(QString::fromStdString(info.source));
+    for (const std::string& note : info.notes)
+        text += "\n- " + QString::fromStdString(note);
+    return text;
 }
 
 void WorkstationWindow::fail(const QString& message) {

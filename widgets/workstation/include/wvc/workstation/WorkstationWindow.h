@@ -48,6 +48,9 @@ public:
     SceneViewWidget* overviewWidget() const { return overview_; }
     SliceImageWidget* sliceWidget(SliceKind kind) const { return slices_[int(kind)]; }
     QString studyFolder() const { return studyFolder_; }
+    /// File > Study information: the open study's grid, centerline and what preparation
+    /// decided (study.json "notes": regions kept, lungs dropped, cleansing, gaps bridged).
+    QString studyInfoText() const;
     /// The endoscopic view's look (View > Endoscopic look), persisted in QSettings.
     TransferFunctionPreset transferFunctionPreset() const { return look_; }
     /// Changes the look of the endoscopic view on screen, in exports and for viewers, live.
