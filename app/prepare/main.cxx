@@ -1,7 +1,7 @@
 /// @file main.cxx
-/// @brief `wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S]`: prepares a CT colonography
-/// scan into a study folder. Needs no display. One line per stage on stdout; any failure is
-/// one line on stderr and the exit code of its kind (2 input, 3 no colon, 4 io).
+/// @brief `wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series S]`: prepares a CT
+/// colonography scan into a study folder. Needs no display. One line per stage on stdout; any
+/// failure is one line on stderr and the exit code of its kind (2 input, 3 no colon, 4 io).
 
 #include "wvc/core/Error.h"
 #include "wvc/study/StudyFolder.h"
@@ -21,7 +21,8 @@
 
 namespace {
 
-const char* const kUsage = "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S]";
+const char* const kUsage =
+    "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series NUMBER|UID|DESC]";
 
 /// @brief Keeps VTK's own messages off the terminal: failures reach the user as exceptions.
 class QuietOutputWindow : public vtkOutputWindow {
@@ -37,6 +38,7 @@ struct Arguments {
     std::string input, studyDir;
     bool force = false;
     double stepMm = 1.0;
+    std::string series; ///< DICOM SeriesNumber or SeriesInstanceUID; empty: most slices
     bool help = false;
 };
 
@@ -66,6 +68,11 @@ Arguments parseArguments(int argc, char** argv) {
             if (!hasValue)
                 throw wvc::InputError("--step-mm needs a value; " + std::string(kUsage));
             a.stepMm = parseStep(argv[++n]);
+        } else if (arg == "--series") {
+            if (!hasValue || std::string(argv[n + 1]).empty())
+                throw wvc::InputError("--series needs a series number or UID; " +
+                                      std::string(kUsage));
+            a.series = argv[++n];
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
             throw wvc::InputError("unknown option '" + arg + "'; " + kUsage);
         } else if (a.input.empty()) {
@@ -104,6 +111,11 @@ bool reuseExisting(const Arguments& a) {
     if (!sameFile(existing.info.source, a.input))
         throw wvc::InputError(a.studyDir + " holds a study of '" + existing.info.source +
                               "', not of '" + a.input + "'; use --force to replace it");
+    if (!a.series.empty()) { // the existing study may be of another series of this folder
+        std::cout << "preparing series " << a.series << " of " << a.input << " again in "
+                  << a.studyDir << std::endl;
+        return false;
+    }
     std::cout << "reusing the study in " << a.studyDir << " (" << existing.info.cameraCount
               << " cameras, " << existing.info.lumenVoxels
               << " lumen voxels); use --force to prepare it again" << std::endl;
@@ -115,6 +127,7 @@ int run(const Arguments& a) {
         return 0;
     wvc::PreparationOptions options;
     options.stepMm = a.stepMm;
+    options.dicomSeries = a.series;
     options.onStageDone = [](const wvc::PreparationStageReport& r) {
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%.2f", r.seconds);

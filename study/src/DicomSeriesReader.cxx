@@ -71,11 +71,35 @@ bool readDoubles(vtkDICOMMetaData* meta, int file, int frame, vtkDICOMTag tag, d
     return true;
 }
 
+/// `text` without leading and trailing spaces (DICOM pads IS and LO values).
+std::string trimmedText(const std::string& text) {
+    const auto first = text.find_first_not_of(' ');
+    if (first == std::string::npos)
+        return {};
+    return text.substr(first, text.find_last_not_of(' ') - first + 1);
+}
+
+/// How a series is named to the user: `5 "Prone" (CT, 361 files, UID 1.2.3)`.
+std::string describeSeries(vtkDICOMDirectory* directory, int series) {
+    const vtkDICOMItem& record = directory->GetSeriesRecord(series);
+    std::string text = trimmedText(record.Get(DC::SeriesNumber).AsString());
+    const std::string description = trimmedText(record.Get(DC::SeriesDescription).AsString());
+    if (!description.empty())
+        text += (text.empty() ? "\"" : " \"") + description + "\"";
+    const std::string modality = trimmedText(record.Get(DC::Modality).AsString());
+    const std::string uid = trimmedText(record.Get(DC::SeriesInstanceUID).AsString());
+    text += (text.empty() ? "(" : " (") + (modality.empty() ? "no modality" : modality) + ", " +
+            std::to_string(directory->GetFileNamesForSeries(series)->GetNumberOfValues()) +
+            " files" + (uid.empty() ? std::string() : ", UID " + uid) + ")";
+    return text;
+}
+
 } // namespace
 
-DicomSeriesReader::DicomSeriesReader(const std::string& path, VolumeReaderMessages& messages)
+DicomSeriesReader::DicomSeriesReader(const std::string& path, VolumeReaderMessages& messages,
+                                     std::string wantedSeries)
     : path_(path), name_((isDirectory(path) ? "DICOM folder " : "DICOM file ") + path),
-      messages_(messages) {}
+      messages_(messages), wantedSeries_(std::move(wantedSeries)) {}
 
 LoadedVolume DicomSeriesReader::read(const Progress& progress) {
     progress("load", 0.0);
@@ -127,10 +151,16 @@ vtkSmartPointer<vtkStringArray> DicomSeriesReader::chooseSeriesFiles() {
 }
 
 vtkSmartPointer<vtkStringArray> DicomSeriesReader::pickCtSeries(vtkDICOMDirectory* directory) {
+    if (!wantedSeries_.empty()) {
+        const int wanted = findWantedSeries(directory);
+        seriesUid_ = directory->GetSeriesRecord(wanted).Get(DC::SeriesInstanceUID).AsString();
+        notes_.push_back("read the series asked for: " + describeSeries(directory, wanted));
+        return directory->GetFileNamesForSeries(wanted);
+    }
     const int seriesCount = directory->GetNumberOfSeries();
     int best = -1;
     vtkIdType bestCount = 0;
-    int ctSeries = 0;
+    std::vector<int> ctSeries;
     std::map<std::string, int> modalities;
     for (int s = 0; s < seriesCount; ++s) {
         const std::string modality = directory->GetSeriesRecord(s).Get(DC::Modality).AsString();
@@ -138,7 +168,7 @@ vtkSmartPointer<vtkStringArray> DicomSeriesReader::pickCtSeries(vtkDICOMDirector
         const vtkIdType count = directory->GetFileNamesForSeries(s)->GetNumberOfValues();
         if (modality != "CT")
             continue;
-        ++ctSeries;
+        ctSeries.push_back(s);
         if (count > bestCount) {
             best = s;
             bestCount = count;
@@ -153,10 +183,36 @@ vtkSmartPointer<vtkStringArray> DicomSeriesReader::pickCtSeries(vtkDICOMDirector
         throw InputError(name_ + " holds no CT image (modality " + found + ")");
     }
     seriesUid_ = directory->GetSeriesRecord(best).Get(DC::SeriesInstanceUID).AsString();
-    if (ctSeries > 1)
-        notes_.push_back("chose CT series " + seriesUid_ + " (" + std::to_string(bestCount) +
-                         " files) of " + std::to_string(ctSeries) + " CT series");
+    if (ctSeries.size() > 1) {
+        std::string others;
+        for (int s : ctSeries)
+            if (s != best)
+                others += (others.empty() ? "" : "; ") + describeSeries(directory, s);
+        notes_.push_back("chose CT series " + describeSeries(directory, best) + ", the most " +
+                         "files of " + std::to_string(ctSeries.size()) + " CT series; also " +
+                         "here: " + others +
+                         " (choose one with --series NUMBER, UID or \"DESCRIPTION\")");
+    }
     return directory->GetFileNamesForSeries(best);
+}
+
+int DicomSeriesReader::findWantedSeries(vtkDICOMDirectory* directory) const {
+    std::vector<int> matches;
+    std::string all;
+    for (int s = 0; s < directory->GetNumberOfSeries(); ++s) {
+        const vtkDICOMItem& record = directory->GetSeriesRecord(s);
+        if (trimmedText(record.Get(DC::SeriesInstanceUID).AsString()) == wantedSeries_ ||
+            trimmedText(record.Get(DC::SeriesNumber).AsString()) == wantedSeries_ ||
+            trimmedText(record.Get(DC::SeriesDescription).AsString()) == wantedSeries_)
+            matches.push_back(s);
+        all += (all.empty() ? "" : "; ") + describeSeries(directory, s);
+    }
+    if (matches.empty())
+        throw InputError(name_ + " holds no series " + wantedSeries_ + " (it holds: " + all + ")");
+    if (matches.size() > 1)
+        throw InputError(name_ + " holds several series that match " + wantedSeries_ +
+                         "; give the UID of one (" + all + ")");
+    return matches.front();
 }
 
 void DicomSeriesReader::failOnErrors(vtkDICOMReader* reader, const std::string& doing) {

@@ -28,12 +28,16 @@ namespace wvc {
 /// rectilinear grid. Every problem becomes an InputError with one sentence.
 class DicomSeriesReader {
 public:
-    DicomSeriesReader(const std::string& path, VolumeReaderMessages& messages);
+    /// `wantedSeries`: a SeriesInstanceUID or SeriesNumber, or empty for the CT series with
+    /// the most slices.
+    DicomSeriesReader(const std::string& path, VolumeReaderMessages& messages,
+                      std::string wantedSeries = {});
     LoadedVolume read(const Progress& progress);
 
 private:
     vtkSmartPointer<vtkStringArray> chooseSeriesFiles();
     vtkSmartPointer<vtkStringArray> pickCtSeries(vtkDICOMDirectory* directory);
+    int findWantedSeries(vtkDICOMDirectory* directory) const;
     void readHeader(vtkDICOMReader* reader);
     void readPixels(vtkDICOMReader* reader, const Progress& progress);
     void judgeDecoderOutput(const std::string& printed);
@@ -46,6 +50,7 @@ private:
     std::string path_;
     std::string name_; ///< how messages name the input
     VolumeReaderMessages& messages_;
+    std::string wantedSeries_;
     std::string seriesUid_;
     std::vector<std::string> notes_;
     std::vector<HuRescale> rescale_; ///< per slice, in the reader's slice order

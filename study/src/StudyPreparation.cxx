@@ -159,7 +159,9 @@ Study prepareStudy(const std::string& input, const PreparationOptions& options,
     progress.check();
     progress("load", 0.0);
     const auto start = Clock::now();
-    LoadedVolume volume = readCtVolume(input, progress);
+    VolumeReadOptions read;
+    read.dicomSeries = options.dicomSeries;
+    LoadedVolume volume = readCtVolume(input, progress, read);
     const double loadSeconds = secondsSince(start);
     Study study = prepareLoadedStudy(volume, options, progress, loadSeconds);
     study.info.source = input;

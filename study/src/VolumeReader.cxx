@@ -32,7 +32,8 @@ void checkAccessible(const std::string& path) {
 
 } // namespace
 
-LoadedVolume readCtVolume(const std::string& path, const Progress& progress) {
+LoadedVolume readCtVolume(const std::string& path, const Progress& progress,
+                          const VolumeReadOptions& options) {
     checkAccessible(path);
     VolumeReaderMessages messages;
     VolumeFileReader::Format format;
@@ -40,9 +41,12 @@ LoadedVolume readCtVolume(const std::string& path, const Progress& progress) {
         struct stat info {};
         if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
             throw InputError(path + " is a folder, not a volume file");
+        if (!options.dicomSeries.empty())
+            throw InputError("a series (" + options.dicomSeries + ") can only be chosen in a " +
+                             "DICOM folder, and " + path + " is a volume file");
         return VolumeFileReader(path, format, messages).read(progress);
     }
-    return DicomSeriesReader(path, messages).read(progress);
+    return DicomSeriesReader(path, messages, options.dicomSeries).read(progress);
 }
 
 } // namespace wvc

@@ -104,11 +104,32 @@ TEST_F(PrepareApp, BadArgumentsGiveOneLineAndExitCode2) {
              {"a", "b", "-o", "x"},
              {"a", "-o", "x", "--bogus"},
              {"a", "-o", "x", "--step-mm", "zero"},
+             {"a", "-o", "x", "--series"},
              {"/nonexistent/scan.nii.gz", "-o", makeScratchDir("noinput") + "/s"}}) {
         const ProcessResult r = prepare(args);
         EXPECT_EQ(r.exitCode, 2) << r.err;
         EXPECT_EQ(splitLines(r.err).size(), 1u) << r.err;
     }
+}
+
+TEST_F(PrepareApp, SeriesOptionPicksOrRefusesWithTheFolderContents) {
+    const std::string dicom = envOr("WVC_SHARED_DATA") + "/abdomen-ct/dicom";
+    if (!isDirectory(dicom))
+        GTEST_SKIP() << "shared data missing: " << dicom;
+    const std::string out = makeScratchDir("series") + "/study";
+    ProcessResult r = prepare({dicom, "-o", out, "--series", "no-such-series"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(splitLines(r.err).size(), 1u) << r.err;
+    EXPECT_NE(r.err.find("holds no series no-such-series (it holds: \"CT Body 3.0\""),
+              std::string::npos)
+        << r.err;
+    r = prepare({dicom, "-o", out, "--series", "CT Body 3.0"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("note: read the series asked for: \"CT Body 3.0\""), std::string::npos)
+        << r.out;
+    r = prepare({dicom, "-o", out, "--series", "CT Body 3.0"}); // never reused: may differ
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("preparing series CT Body 3.0 of"), std::string::npos) << r.out;
 }
 
 TEST_F(PrepareApp, SmallPhantomPreparesThenReusesThenForces) {

@@ -155,7 +155,56 @@ TEST(FaultyDicomSeries, ChoosesTheCtSeriesWithMostSlices) {
     const wvc::LoadedVolume v = wvc::readCtVolume(dir);
     EXPECT_NE(v.description.find("(CT, 28 slices)"), std::string::npos) << v.description;
     ASSERT_FALSE(v.notes.empty());
-    EXPECT_NE(v.notes[0].find("(28 files) of 2 CT series"), std::string::npos) << v.notes[0];
+    EXPECT_NE(v.notes[0].find("(CT, 28 files, UID "), std::string::npos) << v.notes[0];
+    EXPECT_NE(v.notes[0].find("the most files of 2 CT series"), std::string::npos) << v.notes[0];
+    EXPECT_NE(v.notes[0].find("also here: "), std::string::npos) << v.notes[0];
+    EXPECT_NE(v.notes[0].find("\"CT Body 3.0\" (CT, 20 files)"), std::string::npos)
+        << "the other one named: " << v.notes[0];
+    EXPECT_NE(v.notes[0].find("--series NUMBER, UID or"), std::string::npos) << v.notes[0];
+}
+
+TEST(FaultyDicomSeries, TheSeriesAskedForIsRead) {
+    WVC_REQUIRE_SHARED_DATA(data);
+    const std::string dir = wvc::test::scratchDir("chosen-series");
+    for (const char* folder : {"abdomen-ct/dicom", "dicom-edge/ge-tilt-ct"})
+        for (const auto& file : sortedFiles(data + "/" + folder))
+            fs::create_symlink(file, fs::path(dir) / (fs::path(folder).filename().string() + "-" +
+                                                      file.filename().string()));
+    // The default is the GE series (most files); ask for the other one by its description
+    // (these anonymised abdomen files carry neither a series UID nor a series number), and
+    // for the GE one by its SeriesNumber.
+    wvc::VolumeReadOptions options;
+    options.dicomSeries = "CT Body 3.0";
+    const wvc::LoadedVolume v = wvc::readCtVolume(dir, {}, options);
+    EXPECT_NE(v.description.find("(CT, 20 slices)"), std::string::npos) << v.description;
+    ASSERT_FALSE(v.notes.empty());
+    EXPECT_NE(v.notes[0].find("read the series asked for: \"CT Body 3.0\" (CT, 20 files)"),
+              std::string::npos)
+        << v.notes[0];
+    options.dicomSeries = "2";
+    EXPECT_NE(wvc::readCtVolume(dir, {}, options).description.find("(CT, 28 slices)"),
+              std::string::npos);
+    // Not there: refused, naming what the folder holds.
+    options.dicomSeries = "1.2.3.4.5.999";
+    try {
+        wvc::readCtVolume(dir, {}, options);
+        ADD_FAILURE() << "an absent series loaded";
+    } catch (const wvc::InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("holds no series 1.2.3.4.5.999 (it holds: "), std::string::npos)
+            << what;
+        EXPECT_NE(what.find("20 files"), std::string::npos) << what;
+        EXPECT_NE(what.find("28 files"), std::string::npos) << what;
+    }
+    // A volume file has no series to choose.
+    try {
+        wvc::readCtVolume(data + "/abdomen-ct/example_ct_sm.nii.gz", {}, options);
+        ADD_FAILURE() << "a series was chosen in a NIfTI file";
+    } catch (const wvc::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("can only be chosen in a DICOM folder"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(FaultyDicomSeries, EmptyFolderAndCancellation) {

@@ -24,8 +24,9 @@ struct PreparationStageReport {
 
 /// @brief Settings of the preparation.
 struct PreparationOptions {
-    double stepMm = 1.0; ///< centerline step (camera spacing)
-    int threads = 0;     ///< 0 = all cores
+    double stepMm = 1.0;     ///< centerline step (camera spacing)
+    int threads = 0;         ///< 0 = all cores
+    std::string dicomSeries; ///< VolumeReadOptions::dicomSeries (empty: most slices)
     LumenSegmenter::Options segmentation;
     SurfaceExtractor::Options surface;
     /// Called after each stage (optional).

@@ -28,10 +28,20 @@ struct LoadedVolume {
     std::vector<std::string> notes;
 };
 
+/// @brief Choices for readCtVolume.
+struct VolumeReadOptions {
+    /// The DICOM series to read from a folder that holds several (supine and prone, say): its
+    /// SeriesInstanceUID, SeriesNumber or SeriesDescription. Empty: the CT series with the
+    /// most slices.
+    std::string dicomSeries;
+};
+
 /// Reads a DICOM folder (or a single DICOM file of a multi-frame series), .nii/.nii.gz,
 /// .mha/.mhd, .nrrd/.nhdr or .vti. Throws InputError with one clear sentence on any bad
 /// input (missing, unreadable, truncated, not CT, colour, too few slices, missing slices,
-/// absurd size), CancelledError when progress.cancel is set. Reports stage "load".
-LoadedVolume readCtVolume(const std::string& path, const Progress& progress = {});
+/// absurd size, a series asked for that is not there), CancelledError when
+/// progress.cancel is set. Reports stage "load".
+LoadedVolume readCtVolume(const std::string& path, const Progress& progress = {},
+                          const VolumeReadOptions& options = {});
 
 } // namespace wvc
