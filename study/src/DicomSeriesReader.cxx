@@ -79,10 +79,11 @@ std::string trimmedText(const std::string& text) {
     return text.substr(first, text.find_last_not_of(' ') - first + 1);
 }
 
-/// How a series is named to the user: `5 "Prone" (CT, 361 files, UID 1.2.3)`.
+/// How a series is named to the user: `#5 "Prone" (CT, 361 files, UID 1.2.3)`.
 std::string describeSeries(vtkDICOMDirectory* directory, int series) {
     const vtkDICOMItem& record = directory->GetSeriesRecord(series);
-    std::string text = trimmedText(record.Get(DC::SeriesNumber).AsString());
+    const std::string number = trimmedText(record.Get(DC::SeriesNumber).AsString());
+    std::string text = number.empty() ? std::string() : "#" + number;
     const std::string description = trimmedText(record.Get(DC::SeriesDescription).AsString());
     if (!description.empty())
         text += (text.empty() ? "\"" : " \"") + description + "\"";
@@ -100,6 +101,31 @@ DicomSeriesReader::DicomSeriesReader(const std::string& path, VolumeReaderMessag
                                      std::string wantedSeries)
     : path_(path), name_((isDirectory(path) ? "DICOM folder " : "DICOM file ") + path),
       messages_(messages), wantedSeries_(std::move(wantedSeries)) {}
+
+std::vector<DicomSeriesInfo> DicomSeriesReader::listSeries() {
+    auto directory = vtkSmartPointer<vtkDICOMDirectory>::New();
+    messages_.watch(directory);
+    directory->SetDirectoryName(path_.c_str());
+    directory->SetScanDepth(2);
+    directory->RequirePixelDataOn();
+    directory->Update();
+    messages_.clearErrors(); // unreadable files are skipped by the scan, not fatal
+    std::vector<DicomSeriesInfo> list;
+    for (int s = 0; s < directory->GetNumberOfSeries(); ++s) {
+        const vtkDICOMItem& record = directory->GetSeriesRecord(s);
+        DicomSeriesInfo info;
+        info.label = describeSeries(directory, s);
+        info.modality = trimmedText(record.Get(DC::Modality).AsString());
+        info.files = directory->GetFileNamesForSeries(s)->GetNumberOfValues();
+        for (const vtkDICOMTag& tag :
+             {vtkDICOMTag(DC::SeriesInstanceUID), vtkDICOMTag(DC::SeriesDescription),
+              vtkDICOMTag(DC::SeriesNumber)})
+            if (info.selector.empty())
+                info.selector = trimmedText(record.Get(tag).AsString());
+        list.push_back(info);
+    }
+    return list;
+}
 
 LoadedVolume DicomSeriesReader::read(const Progress& progress) {
     progress("load", 0.0);

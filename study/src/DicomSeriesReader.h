@@ -33,6 +33,8 @@ public:
     DicomSeriesReader(const std::string& path, VolumeReaderMessages& messages,
                       std::string wantedSeries = {});
     LoadedVolume read(const Progress& progress);
+    /// listDicomSeries (VolumeReader.h) for a folder.
+    std::vector<DicomSeriesInfo> listSeries();
 
 private:
     vtkSmartPointer<vtkStringArray> chooseSeriesFiles();

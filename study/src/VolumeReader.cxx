@@ -32,6 +32,15 @@ void checkAccessible(const std::string& path) {
 
 } // namespace
 
+std::vector<DicomSeriesInfo> listDicomSeries(const std::string& folder) {
+    checkAccessible(folder);
+    struct stat info {};
+    if (::stat(folder.c_str(), &info) != 0 || !S_ISDIR(info.st_mode))
+        throw InputError(folder + " is not a folder");
+    VolumeReaderMessages messages;
+    return DicomSeriesReader(folder, messages).listSeries();
+}
+
 LoadedVolume readCtVolume(const std::string& path, const Progress& progress,
                           const VolumeReadOptions& options) {
     checkAccessible(path);

@@ -118,6 +118,53 @@ private slots:
         QVERIFY(window_->navigation()->cameraCount() > 100);
     }
 
+    void asksWhichSeriesWhenAFolderHoldsSeveral() {
+        const QString data = qEnvironmentVariable("WVC_SHARED_DATA");
+        if (!QFileInfo(data + "/abdomen-ct/dicom").isDir())
+            QSKIP("shared data missing: abdomen-ct/dicom");
+        // One series: no question.
+        int asked = 0;
+        window_->setSeriesPicker([&asked](const QStringList&, int) { return ++asked, 0; });
+        QSignalSpy opened(window_, &WorkstationWindow::studyOpened);
+        window_->openPath(scratch_.filePath("scan-dicom"));
+        QVERIFY(opened.wait(60000));
+        QCOMPARE(asked, 0);
+        // The real abdomen (20 slices) and the tilted head CT (28) in one folder.
+        const QString two = scratch_.filePath("two-series");
+        QVERIFY(QDir().mkpath(two));
+        for (const char* folder : {"abdomen-ct/dicom", "dicom-edge/ge-tilt-ct"}) {
+            const QDir from(data + "/" + folder);
+            for (const QString& name : from.entryList(QDir::Files))
+                QVERIFY(QFile::link(from.filePath(name),
+                                    two + "/" + QFileInfo(folder).fileName() + "-" + name));
+        }
+        QStringList labels;
+        int preselected = -1;
+        window_->setSeriesPicker([&](const QStringList& l, int d) {
+            labels = l;
+            preselected = d;
+            return -1; // cancel
+        });
+        window_->openPath(two);
+        QCOMPARE(labels.size(), 2);
+        QVERIFY2(labels.value(preselected).contains("28 files"), qPrintable(labels.join(" | ")));
+        QVERIFY2(window_->statusBar()->currentMessage().contains("cancelled"),
+                 qPrintable(window_->statusBar()->currentMessage()));
+        window_->setSeriesPicker([](const QStringList& l, int) {
+            for (int i = 0; i < l.size(); ++i)
+                if (l[i].contains("CT Body 3.0"))
+                    return i;
+            return -1;
+        });
+        opened.clear();
+        window_->openPath(two);
+        QVERIFY(opened.wait(60000));
+        QVERIFY2(opened.at(0).at(0).toString().contains(".series-"),
+                 qPrintable(opened.at(0).at(0).toString()));
+        QCOMPARE(window_->views()->study().info.dims[2], 20);
+        window_->setSeriesPicker({});
+    }
+
     void opensTheStudyFolder() {
         QSignalSpy opened(window_, &WorkstationWindow::studyOpened);
         window_->openPath(gStudyDir);

@@ -32,9 +32,16 @@ StudyOpener::~StudyOpener() {
     watcher_.waitForFinished();
 }
 
-QString StudyOpener::studyFolderFor(const QString& scanPath) {
+QString StudyOpener::studyFolderFor(const QString& scanPath, const QString& series) {
     const QFileInfo info(scanPath);
-    const QString beside = info.absoluteFilePath() + ".wvc-study";
+    const QString seriesPart =
+        series.isEmpty()
+            ? QString()
+            : ".series-" + QString::fromLatin1(
+                               QCryptographicHash::hash(series.toUtf8(), QCryptographicHash::Sha1)
+                                   .toHex()
+                                   .left(8));
+    const QString beside = info.absoluteFilePath() + seriesPart + ".wvc-study";
     if (QFileInfo(info.absolutePath()).isWritable())
         return beside;
     const QByteArray hash =
@@ -42,21 +49,21 @@ QString StudyOpener::studyFolderFor(const QString& scanPath) {
             .toHex()
             .left(12);
     return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/studies/" +
-           info.fileName() + "-" + QString::fromLatin1(hash);
+           info.fileName() + seriesPart + "-" + QString::fromLatin1(hash);
 }
 
-void StudyOpener::open(const QString& path) {
+void StudyOpener::open(const QString& path, const QString& series) {
     if (isBusy())
         return;
     cancel_ = false;
-    watcher_.setFuture(QtConcurrent::run([this, path] { return run(path); }));
+    watcher_.setFuture(QtConcurrent::run([this, path, series] { return run(path, series); }));
 }
 
 void StudyOpener::cancel() {
     cancel_ = true;
 }
 
-StudyOpener::Outcome StudyOpener::run(const QString& path) {
+StudyOpener::Outcome StudyOpener::run(const QString& path, const QString& series) {
     Outcome out;
     try {
         const std::string input = QDir::cleanPath(path).toStdString();
@@ -65,7 +72,7 @@ StudyOpener::Outcome StudyOpener::run(const QString& path) {
             out.study = std::make_shared<Study>(StudyFolder::read(input));
             return out;
         }
-        const QString folder = studyFolderFor(path);
+        const QString folder = studyFolderFor(path, series);
         out.folder = folder;
         if (StudyFolder::exists(folder.toStdString())) {
             out.study = std::make_shared<Study>(StudyFolder::read(folder.toStdString()));
@@ -80,7 +87,9 @@ StudyOpener::Outcome StudyOpener::run(const QString& path) {
                 this, [this, name, index, fraction] { emit this->progress(name, index, fraction); },
                 Qt::QueuedConnection);
         };
-        Study study = prepareStudy(input, PreparationOptions{}, progress);
+        PreparationOptions options;
+        options.dicomSeries = series.toStdString();
+        Study study = prepareStudy(input, options, progress);
         progress.check();
         QDir().mkpath(folder);
         StudyFolder::write(folder.toStdString(), study);

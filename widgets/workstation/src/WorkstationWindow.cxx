@@ -8,10 +8,14 @@
 #include "wvc/workstation/StudyOpener.h"
 #include "wvc/workstation/StudyViews.h"
 
+#include "wvc/study/StudyFolder.h"
+
 #include <QAction>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QGridLayout>
 #include <QLabel>
 #include <QMenuBar>
@@ -256,9 +260,17 @@ void WorkstationWindow::openPath(const QString& path) {
         return;
     }
     navigation_->setPlaying(false);
+    QString series;
+    if (QFileInfo(path).isDir() && !StudyFolder::exists(QDir::cleanPath(path).toStdString())) {
+        const std::optional<QString> chosen = DicomSeriesChooser::choose(
+            path, seriesPicker_ ? seriesPicker_ : DicomSeriesChooser::dialogPicker(this));
+        if (!chosen)
+            return statusBar()->showMessage(tr("Opening %1 cancelled").arg(path));
+        series = *chosen;
+    }
     openingPath_ = path;
     statusBar()->showMessage(tr("Opening %1 ...").arg(path));
-    opener_->open(path);
+    opener_->open(path, series);
 }
 
 void WorkstationWindow::chooseAndOpen(bool folder) {

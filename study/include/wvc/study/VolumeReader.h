@@ -36,6 +36,18 @@ struct VolumeReadOptions {
     std::string dicomSeries;
 };
 
+/// @brief One series of a DICOM folder, as listDicomSeries finds it.
+struct DicomSeriesInfo {
+    std::string selector; ///< what VolumeReadOptions::dicomSeries takes to pick this one
+    std::string label;    ///< e.g. `#5 "Prone" (CT, 361 files, UID 1.2.3)`
+    std::string modality; ///< "CT", "MR", ... (empty when the files do not say)
+    long long files = 0;
+};
+
+/// The image series of a DICOM folder, from the headers only (unreadable files are
+/// skipped); empty when it holds none. Throws InputError when the folder cannot be read.
+std::vector<DicomSeriesInfo> listDicomSeries(const std::string& folder);
+
 /// Reads a DICOM folder (or a single DICOM file of a multi-frame series), .nii/.nii.gz,
 /// .mha/.mhd, .nrrd/.nhdr or .vti. Throws InputError with one clear sentence on any bad
 /// input (missing, unreadable, truncated, not CT, colour, too few slices, missing slices,

@@ -23,13 +23,15 @@ public:
     ~StudyOpener() override;
 
     /// A study folder is read; anything else is taken as a scan and prepared into
-    /// studyFolderFor(path) (reused when it already holds a study of that scan).
-    void open(const QString& path);
+    /// studyFolderFor(path, series) (reused when it already holds a study of that scan).
+    /// `series`: VolumeReadOptions::dicomSeries for a DICOM folder (empty: most slices).
+    void open(const QString& path, const QString& series = QString());
     void cancel();
     bool isBusy() const { return watcher_.isRunning(); }
     /// Where a scan's study folder goes: "<scan>.wvc-study" beside it when that folder is
-    /// writable, else under the user's application data.
-    static QString studyFolderFor(const QString& scanPath);
+    /// writable, else under the user's application data; a chosen series gets its own
+    /// ("<scan>.series-<hash>.wvc-study").
+    static QString studyFolderFor(const QString& scanPath, const QString& series = QString());
 
 signals:
     /// Stage name ("load", "segment", ...), its number 1..5 and the fraction within it.
@@ -45,7 +47,7 @@ private:
         QString error;
         bool cancelled = false;
     };
-    Outcome run(const QString& path);
+    Outcome run(const QString& path, const QString& series);
     void finish();
 
     QFutureWatcher<Outcome> watcher_;

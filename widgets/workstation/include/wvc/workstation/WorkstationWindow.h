@@ -6,6 +6,7 @@
 #include "wvc/rendering/SliceViews.h"
 #include "wvc/rendering/TransferFunctionPreset.h"
 #include "wvc/study/Study.h"
+#include "wvc/workstation/DicomSeriesChooser.h"
 
 #include <QMainWindow>
 
@@ -37,8 +38,11 @@ public:
     explicit WorkstationWindow(QWidget* parent = nullptr);
     ~WorkstationWindow() override;
 
-    /// Opens a study folder, a DICOM folder or a volume file (prepared in the background).
+    /// Opens a study folder, a DICOM folder or a volume file (prepared in the background). A
+    /// DICOM folder with several CT series asks which one (DicomSeriesChooser).
     void openPath(const QString& path);
+    /// Replaces the series dialog (tests); an empty picker restores it.
+    void setSeriesPicker(DicomSeriesChooser::Picker picker) { seriesPicker_ = std::move(picker); }
     /// The open study's views (nullptr before one is open).
     StudyViews* views() const { return views_.get(); }
     NavigationController* navigation() const { return navigation_; }
@@ -105,6 +109,7 @@ private:
     QAction* playAction_ = nullptr;
     QWidget* welcome_ = nullptr; ///< the "no study open" panel over the endoscopic view
     QString openingPath_;        ///< what the progress dialog is preparing
+    DicomSeriesChooser::Picker seriesPicker_; ///< empty: the dialog
 };
 
 } // namespace wvc
