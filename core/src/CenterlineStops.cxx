@@ -1,6 +1,7 @@
 #include "wvc/core/CenterlineStops.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace wvc {
 

@@ -5,14 +5,6 @@
 
 namespace wvc {
 
-bool stepAlongCenterline(NavigationState& s, int cameraCount) {
-    const int next = s.cameraIndex + s.direction;
-    if (next < 0 || next >= cameraCount)
-        return false;
-    s.cameraIndex = next;
-    return true;
-}
-
 bool stepAlongCenterline(NavigationState& s, const CenterlineStops& stops) {
     const int next = stops.nextStop(s.cameraIndex, s.direction);
     if (next < 0)

@@ -42,12 +42,12 @@ TEST(FrameLayout, HalfFrameAndTapping) {
 
 TEST(NavigationState, StepsClampAtEnds) {
     wvc::NavigationState s;
-    EXPECT_TRUE(wvc::stepAlongCenterline(s, 3));
-    EXPECT_TRUE(wvc::stepAlongCenterline(s, 3));
-    EXPECT_FALSE(wvc::stepAlongCenterline(s, 3));
+    EXPECT_TRUE(wvc::stepAlongCenterline(s, wvc::CenterlineStops(3)));
+    EXPECT_TRUE(wvc::stepAlongCenterline(s, wvc::CenterlineStops(3)));
+    EXPECT_FALSE(wvc::stepAlongCenterline(s, wvc::CenterlineStops(3)));
     EXPECT_EQ(s.cameraIndex, 2);
     s.direction = -1;
-    EXPECT_TRUE(wvc::stepAlongCenterline(s, 3));
+    EXPECT_TRUE(wvc::stepAlongCenterline(s, wvc::CenterlineStops(3)));
     EXPECT_EQ(s.cameraIndex, 1);
 }
 

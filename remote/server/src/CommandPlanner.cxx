@@ -175,7 +175,7 @@ void CommandPlanner::planStill(SessionState& s, const Command& c) const {
     if (!reserveFrames(s, c, 1))
         return;
     if (c.kind == CommandKind::Step) {
-        jumpToCamera(s.planned, c.cameraIndex, cameraCount_);
+        jumpToCamera(s.planned, c.cameraIndex, stops_.cameraCount());
         changeState(s);
     } else if (c.kind == CommandKind::Flip) {
         s.planned.flipped = !s.planned.flipped;

@@ -13,8 +13,7 @@ class CommandPlanner {
 public:
     /// Plays and the end-of-path flag move between `stops`; a Step command's index is kept.
     CommandPlanner(CenterlineStops stops, int maxPendingFrames)
-        : stops_(std::move(stops)), cameraCount_(stops_.cameraCount()),
-          maxPendingFrames_(maxPendingFrames) {}
+        : stops_(std::move(stops)), maxPendingFrames_(maxPendingFrames) {}
 
     /// Appends the jobs of `command` to `s.jobs` and updates the planned state/settings.
     void plan(SessionState& s, const protocol::Command& command) const;
@@ -38,7 +37,6 @@ private:
     bool atEnd(const NavigationState& state) const;
 
     CenterlineStops stops_;
-    int cameraCount_;
     int maxPendingFrames_;
 };
 

@@ -20,7 +20,6 @@ void NavigationController::reset(int cameraCount) {
 void NavigationController::reset(const CenterlineStops& stops) {
     setPlaying(false);
     stops_ = stops;
-    cameraCount_ = stops.cameraCount();
     state_ = NavigationState{};
     emit stateChanged(state_);
 }
@@ -34,7 +33,7 @@ void NavigationController::setState(const NavigationState& state) {
 }
 
 void NavigationController::setPlaying(bool playing) {
-    if (playing == isPlaying() || (playing && cameraCount_ < 2))
+    if (playing == isPlaying() || (playing && stops_.cameraCount() < 2))
         return;
     if (playing)
         timer_->start(static_cast<int>(std::lround(1000.0 / framesPerSecond_)));
@@ -79,7 +78,7 @@ void NavigationController::step(int steps) {
 
 void NavigationController::jumpTo(int cameraIndex) {
     NavigationState next = state_;
-    jumpToCamera(next, cameraIndex, cameraCount_);
+    jumpToCamera(next, cameraIndex, stops_.cameraCount());
     commit(next);
 }
 

@@ -264,8 +264,10 @@ void WorkstationWindow::openPath(const QString& path) {
     if (QFileInfo(path).isDir() && !StudyFolder::exists(QDir::cleanPath(path).toStdString())) {
         const std::optional<QString> chosen = DicomSeriesChooser::choose(
             path, seriesPicker_ ? seriesPicker_ : DicomSeriesChooser::dialogPicker(this));
-        if (!chosen)
-            return statusBar()->showMessage(tr("Opening %1 cancelled").arg(path));
+        if (!chosen) {
+            statusBar()->showMessage(tr("Opening %1 cancelled").arg(path));
+            return;
+        }
         series = *chosen;
     }
     openingPath_ = path;

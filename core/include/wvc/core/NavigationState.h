@@ -42,9 +42,6 @@ inline float degreesPerDragPixel(int mainSide) {
     return 180.0f / static_cast<float>(mainSide);
 }
 
-/// One step along the centerline in the state's direction, clamped to [0, cameraCount-1].
-/// Returns false (state unchanged) at the end of the path.
-bool stepAlongCenterline(NavigationState& s, int cameraCount);
 /// One step to the next stop in the state's direction (over the cameras on a bridge across a
 /// collapsed segment). Returns false (state unchanged) when there is no further stop.
 bool stepAlongCenterline(NavigationState& s, const CenterlineStops& stops);

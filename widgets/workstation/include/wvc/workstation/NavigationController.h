@@ -25,7 +25,7 @@ public:
     /// on bridges across collapsed segments), the slider's jumpTo reaches every camera.
     void reset(const CenterlineStops& stops);
     const NavigationState& state() const { return state_; }
-    int cameraCount() const { return cameraCount_; }
+    int cameraCount() const { return stops_.cameraCount(); }
     bool isPlaying() const;
     double speed() const { return framesPerSecond_; }
 
@@ -55,7 +55,6 @@ private:
     void commit(const NavigationState& next);
 
     NavigationState state_;
-    int cameraCount_ = 0;
     CenterlineStops stops_;
     double framesPerSecond_ = 5.0;
     QTimer* timer_;
