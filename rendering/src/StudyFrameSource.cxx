@@ -71,11 +71,7 @@ int StudyFrameSource::cameraCount() const {
 }
 
 std::vector<bool> StudyFrameSource::cameraStops() const {
-    std::vector<bool> stops(study_.path.size());
-    const CenterlineStops s = centerlineStops(study_);
-    for (int i = 0; i < s.cameraCount(); ++i)
-        stops[static_cast<std::size_t>(i)] = s.isStop(i);
-    return stops;
+    return camerasInsideLumen(study_); // the worker makes them CenterlineStops
 }
 
 void StudyFrameSource::setSkipping(bool on) {

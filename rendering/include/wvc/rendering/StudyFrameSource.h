@@ -39,7 +39,7 @@ public:
     StudyFrameSource& operator=(const StudyFrameSource&) = delete;
 
     int cameraCount() const override;
-    std::vector<bool> cameraStops() const override; ///< centerlineStops(study)
+    std::vector<bool> cameraStops() const override; ///< camerasInsideLumen(study)
     ComposedFrame render(const NavigationState& state, FrameSize size, ViewType mainView) override;
 
     /// One view alone as a `width` x `height` image (snapshots); overlays in its pixels.

@@ -53,15 +53,20 @@ struct Study {
     StudyInfo info;
 };
 
-/// The fly-through's stops: every camera inside the lumen (radius above zero). The cameras
-/// of a straight bridge across a collapsed segment, or of a corner the smoothed path cuts
-/// through the wall, are passed over when playing and stepping.
-inline CenterlineStops centerlineStops(const Study& study) {
-    std::vector<bool> stops;
-    stops.reserve(study.path.size());
+/// Per camera: inside the lumen (radius above zero). The cameras of a straight bridge across
+/// a collapsed segment, or of a corner the smoothed path cuts through the wall, are not.
+inline std::vector<bool> camerasInsideLumen(const Study& study) {
+    std::vector<bool> inside;
+    inside.reserve(study.path.size());
     for (const CenterlinePoint& p : study.path)
-        stops.push_back(p.radiusMm > 0.0);
-    return CenterlineStops(std::move(stops));
+        inside.push_back(p.radiusMm > 0.0);
+    return inside;
+}
+
+/// The fly-through's stops: the cameras inside the lumen; playing and stepping pass over
+/// the others.
+inline CenterlineStops centerlineStops(const Study& study) {
+    return CenterlineStops(camerasInsideLumen(study));
 }
 
 } // namespace wvc
