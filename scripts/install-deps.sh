@@ -5,7 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libvtk9-dev libvtk9-qt-dev libvtk-dicom-dev libgdcm-dev
   qtbase5-dev libqt5opengl5-dev
-  libturbojpeg0-dev libjpeg-turbo-progs zlib1g-dev libpng-dev libglm-dev nlohmann-json3-dev
+  libturbojpeg0-dev libjpeg-turbo-progs zlib1g-dev libpng-dev libglm-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
   clang clang-format libclang-rt-14-dev

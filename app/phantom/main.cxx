@@ -2,6 +2,7 @@
 /// @brief wvc-phantom: writes a synthetic CT colonography phantom (NIfTI), its true lumen
 /// mask and its ground truth JSON, and/or the CT as a DICOM series folder.
 
+#include "wvc/cli/CommandLine.h"
 #include "wvc/core/Error.h"
 #include "wvc/phantom/Phantom.h"
 
@@ -41,27 +42,27 @@ std::uint32_t parseSeed(const std::string& text) {
 
 Arguments parseArguments(int argc, char** argv) {
     Arguments a;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        const auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw wvc::InputError(arg + " needs a value (" + kUsage + ")");
-            return argv[++i];
-        };
-        if (arg == "-h" || arg == "--help")
-            a.help = true;
-        else if (arg == "-o" || arg == "--output")
-            a.output = value();
-        else if (arg == "--dicom")
-            a.dicomFolder = value();
-        else if (arg == "--size")
-            a.options.size = wvc::parsePhantomSize(value());
-        else if (arg == "--seed")
-            a.options.seed = parseSeed(value());
-        else
-            throw wvc::InputError("unknown argument '" + arg + "' (" + kUsage + ")");
+    std::string size, seed;
+    CLI::App app("wvc-phantom");
+    wvc::cli::configure(app);
+    app.add_option("-o,--output", a.output);
+    app.add_option("--dicom", a.dicomFolder);
+    app.add_option("--size", size);
+    app.add_option("--seed", seed);
+    wvc::cli::Wording wording;
+    wording.usage = kUsage;
+    wording.unknownOption = std::string("unknown argument '%s' (") + kUsage + ")";
+    wording.extraArgument = wording.unknownOption;
+    wording.missingValue = std::string("%s needs a value (") + kUsage + ")";
+    if (!wvc::cli::parse(app, argc, argv, wording)) {
+        a.help = true;
+        return a;
     }
-    if (!a.help && a.output.empty() && a.dicomFolder.empty())
+    if (!size.empty())
+        a.options.size = wvc::parsePhantomSize(size);
+    if (app.count("--seed"))
+        a.options.seed = parseSeed(seed);
+    if (a.output.empty() && a.dicomFolder.empty())
         throw wvc::InputError(std::string("no output given (") + kUsage + ")");
     while (a.dicomFolder.size() > 1 && a.dicomFolder.back() == '/')
         a.dicomFolder.pop_back();
@@ -106,10 +107,8 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 
 int run(int argc, char** argv) {
     const Arguments args = parseArguments(argc, argv);
-    if (args.help) {
-        std::cout << kUsage << "\n";
+    if (args.help) // parse printed the usage
         return 0;
-    }
     if (!args.output.empty()) {
         if (!endsWith(args.output, ".nii") && !endsWith(args.output, ".nii.gz"))
             throw wvc::InputError("output must end in .nii.gz or .nii: " + args.output);
