@@ -10,5 +10,5 @@ foreach(lib wvc_study wvc_phantom wvc_rendering wvc_codecs wvc_protocol wvc_clie
   endif()
 endforeach()
 # Qt Gui draws the paper benchmark's plots (offscreen QGuiApplication).
-target_link_libraries(wvc-bench PRIVATE wvc_core nlohmann_json::nlohmann_json Threads::Threads
-  Qt5::Gui)
+target_link_libraries(wvc-bench PRIVATE wvc_core wvc_cli nlohmann_json::nlohmann_json
+  Threads::Threads Qt5::Gui)

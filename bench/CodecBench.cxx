@@ -3,6 +3,7 @@
 /// codec and frame size: encode and decode time, bytes per frame, and PSNR (Eq. 4/5) of what
 /// a 16-bit client shows (RGB565 of the decoded frame) against the server's image.
 
+#include "BenchOptions.h"
 #include "BenchRegistry.h"
 
 #include "wvc/codecs/ImageCodec.h"
@@ -16,7 +17,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -25,14 +25,7 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct CodecBenchOptions {
-    std::string framesDir;
-    bool json = false;
-    int repeat = 3;
-    int syntheticCount = 4;
-    wvc::CodecParams params;
-};
+using wvc::bench::CodecBenchOptions;
 
 /// @brief Mean figures of one codec at one frame size.
 struct CodecFigures {
@@ -43,41 +36,8 @@ struct CodecFigures {
 };
 
 int usage() {
-    std::cerr << "usage: wvc-bench codecs [--frames DIR] [--json] [--repeat N] [--synthetic N]\n"
-                 "                        [--quality Q] [--subsampling 444|422|420] [--level L]\n";
+    std::cerr << wvc::bench::codecBenchUsage() << "\n";
     return 2;
-}
-
-CodecBenchOptions parseOptions(int argc, char** argv) {
-    CodecBenchOptions o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw wvc::InputError("option " + a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--frames")
-            o.framesDir = value();
-        else if (a == "--json")
-            o.json = true;
-        else if (a == "--repeat")
-            o.repeat = std::max(1, std::stoi(value()));
-        else if (a == "--synthetic")
-            o.syntheticCount = std::max(1, std::stoi(value()));
-        else if (a == "--quality")
-            o.params.jpegQuality = std::stoi(value());
-        else if (a == "--level")
-            o.params.zlibLevel = std::stoi(value());
-        else if (a == "--subsampling") {
-            const auto s = wvc::parseSubsampling(value());
-            if (!s)
-                throw wvc::InputError("unknown subsampling");
-            o.params.subsampling = *s;
-        } else
-            throw wvc::InputError("unknown option " + a);
-    }
-    return o;
 }
 
 /// 2x2 box average: a full 480x576 frame to the 240x288 one.
@@ -206,11 +166,13 @@ void printJson(const std::vector<CodecFigures>& all, const CodecBenchOptions& o)
 int runCodecBench(int argc, char** argv) {
     CodecBenchOptions o;
     try {
-        o = parseOptions(argc, argv);
+        o = wvc::bench::parseCodecBenchOptions(std::vector<std::string>(argv + 1, argv + argc));
     } catch (const std::exception& e) {
         std::cerr << "codecs: " << e.what() << "\n";
         return usage();
     }
+    if (o.help) // the usage was printed
+        return 0;
     std::vector<wvc::RgbImage> full, half;
     loadFrames(o, full, half);
     std::vector<CodecFigures> all;

@@ -4,6 +4,7 @@
 /// the endoscopic and the overview as main view, side by side in one run; render and compose
 /// time apart.
 
+#include "BenchOptions.h"
 #include "BenchRegistry.h"
 
 #include "wvc/core/Error.h"
@@ -12,42 +13,17 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <string>
 
 namespace {
 
-struct ComposeBenchOptions {
-    std::string studyDir;
-    int frames = 20;
-};
-
-ComposeBenchOptions parseComposeOptions(int argc, char** argv) {
-    ComposeBenchOptions o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (i + 1 >= argc)
-            throw wvc::InputError("option " + a + " needs a value");
-        const std::string v = argv[++i];
-        if (a == "--study") {
-            o.studyDir = v;
-        } else if (a == "--frames") {
-            o.frames = std::atoi(v.c_str());
-            if (o.frames < 1 || o.frames > 10000)
-                throw wvc::InputError("--frames wants a count from 1 to 10000, not '" + v + "'");
-        } else {
-            throw wvc::InputError("unknown option '" + a + "'");
-        }
-    }
-    if (o.studyDir.empty())
-        throw wvc::InputError("usage: wvc-bench compose --study DIR [--frames N]");
-    return o;
-}
-
 int runComposeBench(int argc, char** argv) {
     try {
-        const ComposeBenchOptions o = parseComposeOptions(argc, argv);
+        const wvc::bench::ComposeBenchOptions o =
+            wvc::bench::parseComposeBenchOptions(std::vector<std::string>(argv + 1, argv + argc));
+        if (o.help) // the usage was printed
+            return 0;
         const wvc::Study study = wvc::StudyFolder::read(o.studyDir);
         wvc::StudyFrameSource source(study);
         const int count = source.cameraCount();

@@ -3,6 +3,7 @@
 /// (all threads, one thread) beside VTK's vtkImageEuclideanDistance on the same lumen mask,
 /// plus the centerline on it, in one run.
 
+#include "BenchOptions.h"
 #include "BenchRegistry.h"
 
 #include "wvc/core/Error.h"
@@ -24,7 +25,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <ctime>
 #include <string>
 #include <thread>
@@ -111,16 +111,12 @@ double largestDifferenceMm(vtkImageData* vtkSquared, const std::vector<float>& o
 }
 
 int runDistanceBench(int argc, char** argv) {
-    bool full = true;
-    int threads = 0;
-    for (int a = 1; a < argc; ++a) {
-        if (!std::strcmp(argv[a], "--size") && a + 1 < argc)
-            full = std::string(argv[++a]) != "medium";
-        else if (!std::strcmp(argv[a], "--threads") && a + 1 < argc)
-            threads = std::max(0, std::atoi(argv[++a]));
-        else
-            throw wvc::InputError("usage: wvc-bench distance [--size full|medium] [--threads N]");
-    }
+    const wvc::bench::DistanceBenchOptions o =
+        wvc::bench::parseDistanceBenchOptions(std::vector<std::string>(argv + 1, argv + argc));
+    if (o.help) // the usage was printed
+        return 0;
+    const bool full = o.full;
+    const int threads = o.threads;
     std::string what;
     vtkSmartPointer<vtkImageData> lumen = benchLumen(full, what);
     int d[3];

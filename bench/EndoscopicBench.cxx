@@ -6,6 +6,7 @@
 /// fixed-point CPU ray caster (all with the same transfer function and sample distance).
 /// `--wvc-only` leaves VTK's two mappers out (quick skipping measurements).
 
+#include "BenchOptions.h"
 #include "BenchRegistry.h"
 
 #include "wvc/core/Error.h"
@@ -33,13 +34,7 @@
 
 namespace {
 
-struct EndoscopicBenchOptions {
-    std::string studyDir;
-    int frames = 20;
-    int cpuFrames = 5;    ///< the CPU mapper renders only this many of the frames
-    std::string saveDir;  ///< --save DIR: each configuration's first frame as PNG
-    bool wvcOnly = false; ///< --wvc-only: without VTK's mappers
-};
+using wvc::bench::EndoscopicBenchOptions;
 
 /// @brief One measured configuration.
 struct MapperRun {
@@ -48,44 +43,6 @@ struct MapperRun {
     int frames = 0;
     double msPerFrame = 0.0;
 };
-
-EndoscopicBenchOptions parseOptions(int argc, char** argv) {
-    EndoscopicBenchOptions o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw wvc::InputError("option " + a + " needs a value");
-            return argv[++i];
-        };
-        auto count = [&]() {
-            const std::string v = value();
-            const int n = std::atoi(v.c_str());
-            if (n < 1 || n > 10000)
-                throw wvc::InputError(a + " wants a count from 1 to 10000, not '" + v + "'");
-            return n;
-        };
-        if (a == "--study")
-            o.studyDir = value();
-        else if (a == "--frames")
-            o.frames = count();
-        else if (a == "--cpu-frames")
-            o.cpuFrames = count();
-        else if (a == "--save")
-            o.saveDir = value();
-        else if (a == "--wvc-only")
-            o.wvcOnly = true;
-        else
-            throw wvc::InputError("unknown option '" + a +
-                                  "'; usage: wvc-bench endoscopic --study DIR [--frames N] "
-                                  "[--cpu-frames M] [--save DIR] [--wvc-only]");
-    }
-    if (o.studyDir.empty())
-        throw wvc::InputError(
-            "usage: wvc-bench endoscopic --study DIR [--frames N] [--cpu-frames M] [--save DIR] "
-            "[--wvc-only]");
-    return o;
-}
 
 /// Camera indices of an N-frame fly-through spread over the whole path.
 std::vector<int> flyThrough(int cameraCount, int frames) {
@@ -244,7 +201,10 @@ void printRow(const MapperRun& r) {
 }
 
 int runEndoscopicBench(int argc, char** argv) {
-    const EndoscopicBenchOptions o = parseOptions(argc, argv);
+    const EndoscopicBenchOptions o =
+        wvc::bench::parseEndoscopicBenchOptions(std::vector<std::string>(argv + 1, argv + argc));
+    if (o.help) // the usage was printed
+        return 0;
     const wvc::Study study = wvc::StudyFolder::read(o.studyDir);
     int dims[3];
     study.ct->GetDimensions(dims);

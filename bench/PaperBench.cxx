@@ -28,58 +28,6 @@
 namespace wvc::bench {
 namespace {
 
-const char* kUsage = "usage: wvc-bench paper --study STUDY_DIR -o OUT_DIR "
-                     "[--profile paper|80211b|80211n] [--quick] [--frames N]";
-
-int intArg(const std::string& flag, const std::string& value) {
-    try {
-        const int v = std::stoi(value);
-        if (v > 0)
-            return v;
-    } catch (const std::exception&) {
-    }
-    throw InputError(flag + " needs a positive integer, got '" + value + "'");
-}
-
-PaperOptions parseOptions(int argc, char** argv) {
-    PaperOptions o;
-    bool framesGiven = false;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw InputError(a + " needs a value\n" + kUsage);
-            return argv[++i];
-        };
-        if (a == "--study")
-            o.studyDir = value();
-        else if (a == "-o" || a == "--out")
-            o.outDir = value();
-        else if (a == "--profile")
-            o.profileName = value();
-        else if (a == "--quick")
-            o.quick = true;
-        else if (a == "--frames") {
-            o.frames = intArg(a, value());
-            framesGiven = true;
-        } else
-            throw InputError("unknown option '" + a + "'\n" + kUsage);
-    }
-    if (o.studyDir.empty() || o.outDir.empty())
-        throw InputError(std::string("--study and -o are required\n") + kUsage);
-    if (!linkProfile(o.profileName))
-        throw InputError("unknown --profile '" + o.profileName + "' (paper, 80211b, 80211n)");
-    if (o.quick) {
-        if (!framesGiven)
-            o.frames = 10;
-        o.samples = 1;
-        o.liveFrames = 2;
-        o.dragRepeats = 1;
-        o.renderRepeats = 1;
-    }
-    return o;
-}
-
 std::string firstLine(const std::string& command) {
     std::string out;
     if (FILE* p = ::popen(command.c_str(), "r")) {
@@ -145,7 +93,9 @@ template <class Fn> void stage(nlohmann::json& results, const char* name, Fn fn)
 }
 
 int runPaper(int argc, char** argv) {
-    const PaperOptions o = parseOptions(argc, argv);
+    const PaperOptions o = parsePaperOptions(std::vector<std::string>(argv + 1, argv + argc));
+    if (o.help) // the usage was printed
+        return 0;
     if (!std::getenv("QT_QPA_PLATFORM"))
         ::setenv("QT_QPA_PLATFORM", "offscreen", 1);
     int qargc = 1;

@@ -4,25 +4,13 @@
 /// one part of results.json, and the report writer.
 
 #include "PaperBenchHarness.h"
+#include "PaperOptions.h"
 
 #include <nlohmann/json.hpp>
 
 #include <string>
 
 namespace wvc::bench {
-
-/// @brief Options of one `wvc-bench paper` run.
-struct PaperOptions {
-    std::string studyDir;
-    std::string outDir;
-    std::string profileName = "paper";
-    bool quick = false;
-    int frames = 150;    ///< frames per fly-through run (the paper: 1000)
-    int samples = 8;     ///< cached positions along the centerline
-    int liveFrames = 10; ///< frames per live-rendering run
-    int dragRepeats = 5; ///< repetitions of the ten pen events
-    int renderRepeats = 8;
-};
 
 /// Fig. 8: per codec render/encode/transfer/decode/display ms, bytes and PSNR (RGB565).
 nlohmann::json runCodecExperiment(PaperHarness& h, const PaperOptions& o);

@@ -3,6 +3,7 @@
 /// preparation stage on the synthetic phantom, the peak memory of the preparation, and our
 /// distance field beside vtkImageEuclideanDistance on the same lumen mask.
 
+#include "BenchOptions.h"
 #include "BenchRegistry.h"
 
 #include "wvc/core/Error.h"
@@ -37,30 +38,6 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-/// @brief Command line of the prepare bench.
-struct PrepareBenchArgs {
-    wvc::PhantomSize size = wvc::PhantomSize::Full;
-    int threads = 0;
-    bool compareVtk = true;
-};
-
-PrepareBenchArgs parseArgs(int argc, char** argv) {
-    PrepareBenchArgs a;
-    for (int n = 1; n < argc; ++n) {
-        const std::string arg = argv[n];
-        if (arg == "--size" && n + 1 < argc)
-            a.size = wvc::parsePhantomSize(argv[++n]);
-        else if (arg == "--threads" && n + 1 < argc)
-            a.threads = std::max(0, std::atoi(argv[++n]));
-        else if (arg == "--no-vtk")
-            a.compareVtk = false;
-        else
-            throw wvc::InputError("usage: wvc-bench prepare [--size full|medium|small] "
-                                  "[--threads N] [--no-vtk]");
-    }
-    return a;
 }
 
 /// VmHWM of this process in MiB (peak resident set), 0 when unknown.
@@ -170,7 +147,10 @@ void removeTree(const std::string& dir) {
 }
 
 int runPrepareBench(int argc, char** argv) {
-    const PrepareBenchArgs a = parseArgs(argc, argv);
+    const wvc::bench::PrepareBenchOptions a =
+        wvc::bench::parsePrepareBenchOptions(std::vector<std::string>(argv + 1, argv + argc));
+    if (a.help) // the usage was printed
+        return 0;
     const int threads = a.threads > 0 ? a.threads : int(std::thread::hardware_concurrency());
     std::printf("wvc-bench prepare: %s phantom, %d thread(s)\n", wvc::phantomSizeName(a.size),
                 threads);

@@ -3,10 +3,10 @@
 
 #include "BenchRegistry.h"
 
+#include "wvc/cli/CommandLine.h"
 #include "wvc/core/Error.h"
 
 #include <algorithm>
-#include <cstring>
 #include <iostream>
 
 namespace wvc::bench {
@@ -29,7 +29,7 @@ int usage(std::ostream& out) {
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))
+    if (argc < 2 || wvc::cli::isHelp(argv[1])) // a subcommand answers its own --help
         return argc < 2 ? usage(std::cerr) : (usage(std::cout), 0);
     for (const auto& c : wvc::bench::benchCommands()) {
         if (c.name != argv[1])

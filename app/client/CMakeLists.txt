@@ -3,5 +3,5 @@
 add_executable(wvc-client main.cxx HeadlessOptions.cxx HeadlessClient.cxx FrameSaver.cxx
   HandheldApp.cxx)
 set_target_properties(wvc-client PROPERTIES AUTOMOC ON)
-target_link_libraries(wvc-client PRIVATE wvc_client wvc_widgets_handheld Qt5::Widgets Qt5::Gui
-  Qt5::Network)
+target_link_libraries(wvc-client PRIVATE wvc_client wvc_widgets_handheld wvc_cli Qt5::Widgets
+  Qt5::Gui Qt5::Network)

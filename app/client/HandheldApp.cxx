@@ -1,20 +1,53 @@
 #include "HandheldApp.h"
 
+#include "HeadlessOptions.h"
+
+#include "wvc/cli/CommandLine.h"
 #include "wvc/codecs/CodecId.h"
 #include "wvc/core/Error.h"
 #include "wvc/widgets/ConnectDialog.h"
 #include "wvc/widgets/HandheldWindow.h"
 
 #include <QApplication>
-#include <QCommandLineParser>
 #include <QSettings>
 
+#include <algorithm>
 #include <iostream>
 
 namespace wvc {
 
 namespace {
-ViewerSettings settingsFrom(const QCommandLineParser& parser, const QString& hostPort,
+
+/// @brief The GUI mode's command line (the words of Qt's QCommandLineParser, which it had).
+struct HandheldArguments {
+    std::vector<std::string> servers; ///< [ADDR:PORT]; more are ignored
+    std::string token, codec, quality;
+    bool codecGiven = false, qualityGiven = false;
+    bool qvga = false, rgb565 = false;
+};
+
+HandheldArguments parseHandheldArguments(int argc, char** argv) {
+    HandheldArguments a;
+    CLI::App app("wvc-client");
+    cli::configure(app);
+    app.add_option("--token", a.token);
+    app.add_flag("--qvga", a.qvga);
+    app.add_option("--codec", a.codec);
+    app.add_option("--quality", a.quality);
+    app.add_flag("--rgb565", a.rgb565);
+    app.add_option("server", a.servers);
+    cli::Wording wording;
+    wording.usage = headlessUsage();
+    wording.unknownOption = "Unknown option '%s'.";
+    wording.bareUnknownOption = true;
+    wording.missingValue = "Missing value after '%s'.";
+    cli::parse(app, argc, argv, wording); // main answered --help
+    a.codecGiven = app.count("--codec") > 0;
+    a.qualityGiven = app.count("--quality") > 0;
+    return a;
+}
+
+ViewerSettings settingsFrom(const HandheldArguments& a, const QString& hostPort,
                             const QString& token) {
     ViewerSettings s;
     const int colon = hostPort.lastIndexOf(':');
@@ -26,42 +59,55 @@ ViewerSettings settingsFrom(const QCommandLineParser& parser, const QString& hos
     s.port = static_cast<std::uint16_t>(port);
     s.token = token.toStdString();
     s.clientName = "wvc-client handheld";
-    if (parser.isSet("codec")) {
-        const auto codec = parseCodecId(parser.value("codec").toStdString());
+    if (a.codecGiven) {
+        const auto codec = parseCodecId(a.codec);
         if (!codec)
-            throw InputError("unknown codec '" + parser.value("codec").toStdString() +
+            throw InputError("unknown codec '" + a.codec +
                              "' (raw zlib png jpeg fs fs-png ccc ccc-zlib)");
         s.codec = *codec;
     }
-    if (parser.isSet("quality"))
-        s.quality = std::clamp(parser.value("quality").toInt(), 1, 100);
+    if (a.qualityGiven)
+        s.quality = std::clamp(QString::fromStdString(a.quality).toInt(), 1, 100);
     s.displayIntervalMs = 40; // a steady pace: at most 25 frames a second on screen
     return s;
 }
 } // namespace
 
+std::string handheldUsageAll(const std::string& program) {
+    return "Usage: " + program +
+           " [options] [ADDR:PORT]\n"
+           "wvc handheld viewer (use --headless for the scripted client)\n"
+           "\n"
+           "Options:\n"
+           "  -h, --help                           Displays help on commandline options.\n"
+           "  --help-all                           Displays help including Qt specific\n"
+           "                                       options.\n"
+           "  --token <T>                          access token printed by the server\n"
+           "  --qvga                               240x320 (QVGA) layout instead of 480x640\n"
+           "                                       (VGA)\n"
+           "  --codec <C>                          image codec\n"
+           "  --quality <Q>                        JPEG quality 1-100\n"
+           "  --rgb565                             show frames in 16-bit colour like the\n"
+           "                                       paper's PDA\n" +
+           cli::qtOptionsHelp() +
+           "\n"
+           "\n"
+           "Arguments:\n"
+           "  server                               ADDR:PORT of a wvc-server";
+}
+
 int runHandheldApp(int argc, char** argv) {
-    QApplication app(argc, argv);
+    QApplication app(argc, argv); // takes Qt's own options (-platform, ...) out of argv
     QApplication::setOrganizationName("wvc");
     QApplication::setApplicationName("wvc-client");
-    QCommandLineParser parser;
-    parser.setApplicationDescription(
-        "wvc handheld viewer (use --headless for the scripted client)");
-    parser.addHelpOption();
-    parser.addPositionalArgument("server", "ADDR:PORT of a wvc-server", "[ADDR:PORT]");
-    parser.addOption({"token", "access token printed by the server", "T"});
-    parser.addOption({"qvga", "240x320 (QVGA) layout instead of 480x640 (VGA)"});
-    parser.addOption({"codec", "image codec", "C", "jpeg"});
-    parser.addOption({"quality", "JPEG quality 1-100", "Q"});
-    parser.addOption({"rgb565", "show frames in 16-bit colour like the paper's PDA"});
-    parser.process(app);
+    const HandheldArguments a = parseHandheldArguments(argc, argv);
     QSettings settings;
-    const bool qvga = parser.isSet("qvga") || settings.value("handheld/qvga", false).toBool();
+    const bool qvga = a.qvga || settings.value("handheld/qvga", false).toBool();
     HandheldWindow window(qvga ? HandheldWindow::Screen::Qvga : HandheldWindow::Screen::Vga);
-    if (parser.isSet("rgb565"))
+    if (a.rgb565)
         window.setRgb565(true);
-    QString server = parser.positionalArguments().value(0);
-    QString token = parser.value("token");
+    QString server = a.servers.empty() ? QString() : QString::fromStdString(a.servers[0]);
+    QString token = QString::fromStdString(a.token);
     if (server.isEmpty()) {
         ConnectDialog dialog;
         if (dialog.exec() != QDialog::Accepted)
@@ -70,7 +116,7 @@ int runHandheldApp(int argc, char** argv) {
         server = dialog.host() + ":" + QString::number(dialog.port());
         token = dialog.token();
     }
-    window.connectTo(settingsFrom(parser, server, token));
+    window.connectTo(settingsFrom(a, server, token));
     window.show();
     return app.exec();
 }

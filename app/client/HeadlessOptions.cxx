@@ -1,9 +1,11 @@
 /// @file HeadlessOptions.cxx
 #include "HeadlessOptions.h"
 
+#include "wvc/cli/CommandLine.h"
 #include "wvc/core/Error.h"
 
 #include <climits>
+#include <map>
 #include <sstream>
 
 namespace wvc {
@@ -49,8 +51,29 @@ std::vector<protocol::PenPosition> parseDrag(const std::string& text) {
     return pen;
 }
 
-/// Options that take a value; returns false when `name` is not one of them.
-bool applyValueOption(const std::string& name, const std::string& v, HeadlessOptions& o) {
+/// The options that take a value, in the order they are checked.
+const char* const kValueOptions[] = {"--headless",
+                                     "--token",
+                                     "--play",
+                                     "--series",
+                                     "--codec",
+                                     "--quality",
+                                     "--size",
+                                     "--main-view",
+                                     "--drag",
+                                     "--save-frames",
+                                     "--save-plain-frames",
+                                     "--save-payloads",
+                                     "--stats",
+                                     "--display-ms",
+                                     "--timeout",
+                                     "--tls-ca",
+                                     "--tls-pin",
+                                     "--name",
+                                     "--pause-after"};
+
+/// Checks and applies the value `v` of option `name` (one of kValueOptions).
+void applyValueOption(const std::string& name, const std::string& v, HeadlessOptions& o) {
     ViewerSettings& s = o.settings;
     if (name == "--headless")
         parseAddress(v, s);
@@ -100,9 +123,6 @@ bool applyValueOption(const std::string& name, const std::string& v, HeadlessOpt
         s.tls.pinnedSha256 = v, s.tls.enabled = true;
     else if (name == "--name")
         s.clientName = v;
-    else
-        return false;
-    return true;
 }
 
 } // namespace
@@ -126,25 +146,28 @@ const char* headlessUsage() {
 HeadlessOptions parseHeadlessOptions(const std::vector<std::string>& args) {
     HeadlessOptions o;
     o.settings.displayIntervalMs = 0;
-    bool haveAddress = false;
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (a == "--pipelined") {
-            o.settings.pipelined = true;
-        } else if (a == "--tls") {
-            o.settings.tls.enabled = true;
-        } else if (a == "--zoom-drag") {
-            o.zoomDrag = true;
-        } else {
-            if (i + 1 >= args.size())
-                throw InputError("option " + a + " is unknown or lacks its value");
-            if (!applyValueOption(a, args[i + 1], o))
-                throw InputError("unknown option " + a);
-            haveAddress = haveAddress || a == "--headless";
-            ++i;
-        }
+    std::map<std::string, std::string> values;
+    CLI::App app("wvc-client --headless");
+    cli::configure(app);
+    for (const char* name : kValueOptions)
+        app.add_option(name, values[name]);
+    app.add_flag("--pipelined", o.settings.pipelined);
+    app.add_flag("--tls", o.settings.tls.enabled);
+    app.add_flag("--zoom-drag", o.zoomDrag);
+    cli::Wording wording;
+    wording.usage = headlessUsage();
+    wording.unknownOption = "unknown option %s";
+    wording.extraArgument = wording.unknownOption;
+    wording.missingValue = "option %s is unknown or lacks its value";
+    wording.unknownLast = wording.missingValue;
+    if (!cli::parse(app, args, wording)) {
+        o.help = true;
+        return o;
     }
-    if (!haveAddress)
+    for (const char* name : kValueOptions)
+        if (app.count(name))
+            applyValueOption(name, values[name], o);
+    if (!app.count("--headless"))
         throw InputError("--headless ADDR:PORT is required");
     if (o.settings.token.empty())
         throw InputError("--token is required");

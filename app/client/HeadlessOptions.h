@@ -23,11 +23,13 @@ struct HeadlessOptions {
     std::string savePlainDir;    ///< --save-plain-frames DIR: decoded images, no overlays
     std::string savePayloadsDir; ///< --save-payloads DIR: image payloads as received
     std::string statsPath;       ///< --stats FILE.json
+    bool help = false;           ///< -h/--help: the usage was printed
 };
 
 /// Usage text for --help.
 const char* headlessUsage();
-/// Parses argv (after the program name); throws InputError with a one-line reason.
+/// Parses argv (after the program name); throws InputError with a one-line reason. Prints the
+/// usage and sets `help` for -h/--help.
 HeadlessOptions parseHeadlessOptions(const std::vector<std::string>& args);
 
 } // namespace wvc

@@ -6,28 +6,31 @@
 #include "HeadlessClient.h"
 #include "HeadlessOptions.h"
 
+#include "wvc/cli/CommandLine.h"
 #include "wvc/core/Error.h"
 
 #include <QCoreApplication>
 
-#include <cstring>
+#include <algorithm>
 #include <iostream>
 #include <string>
 #include <vector>
 
 namespace {
 
-bool wantsHeadless(int argc, char** argv) {
-    for (int i = 1; i < argc; ++i)
-        if (!std::strcmp(argv[i], "--headless"))
-            return true;
-    return false;
+bool wantsHeadless(const std::vector<std::string>& args) {
+    return std::any_of(args.begin(), args.end(), [](const std::string& a) {
+        return a == "--headless" || a.rfind("--headless=", 0) == 0;
+    });
 }
 
 int runHeadless(int argc, char** argv) {
     QCoreApplication app(argc, argv);
-    const std::vector<std::string> args(argv + 1, argv + argc);
-    wvc::HeadlessClient client(wvc::parseHeadlessOptions(args));
+    const wvc::HeadlessOptions options =
+        wvc::parseHeadlessOptions(std::vector<std::string>(argv + 1, argv + argc));
+    if (options.help) // the usage was printed
+        return 0;
+    wvc::HeadlessClient client(options);
     client.start();
     return app.exec();
 }
@@ -39,13 +42,16 @@ int runGui(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
-    for (int i = 1; i < argc; ++i)
-        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-            std::cout << wvc::headlessUsage();
-            return 0;
-        }
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    // Both modes answer --help before a display is needed: the headless usage, and with
+    // --help-all the GUI mode's options and Qt's own.
+    wvc::cli::Wording help;
+    help.usage = wvc::headlessUsage();
+    help.usageAll = wvc::handheldUsageAll(argc > 0 ? argv[0] : "wvc-client");
+    if (wvc::cli::printHelp(args, help))
+        return 0;
     try {
-        return wantsHeadless(argc, argv) ? runHeadless(argc, argv) : runGui(argc, argv);
+        return wantsHeadless(args) ? runHeadless(argc, argv) : runGui(argc, argv);
     } catch (const wvc::Error& e) {
         std::cerr << "wvc-client: " << e.what() << "\n";
         return e.exitCode();

@@ -2,5 +2,5 @@
 if(NOT TARGET wvc_study)
   return()
 endif()
-add_executable(wvc-prepare main.cxx)
-target_link_libraries(wvc-prepare PRIVATE wvc_study wvc_core)
+add_executable(wvc-prepare main.cxx PrepareOptions.cxx)
+target_link_libraries(wvc-prepare PRIVATE wvc_study wvc_core wvc_cli)

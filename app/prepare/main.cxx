@@ -3,6 +3,8 @@
 /// colonography scan into a study folder. Needs no display. One line per stage on stdout; any
 /// failure is one line on stderr and the exit code of its kind (2 input, 3 no colon, 4 io).
 
+#include "PrepareOptions.h"
+
 #include "wvc/core/Error.h"
 #include "wvc/study/StudyFolder.h"
 #include "wvc/study/StudyPreparation.h"
@@ -18,11 +20,9 @@
 #include <iostream>
 #include <new>
 #include <string>
+#include <vector>
 
 namespace {
-
-const char* const kUsage =
-    "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series NUMBER|UID|DESC]";
 
 /// @brief Keeps VTK's own messages off the terminal: failures reach the user as exceptions.
 class QuietOutputWindow : public vtkOutputWindow {
@@ -33,61 +33,6 @@ public:
 };
 vtkStandardNewMacro(QuietOutputWindow);
 
-/// @brief The parsed command line.
-struct Arguments {
-    std::string input, studyDir;
-    bool force = false;
-    double stepMm = 1.0;
-    std::string series; ///< DICOM SeriesNumber or SeriesInstanceUID; empty: most slices
-    bool help = false;
-};
-
-double parseStep(const std::string& text) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !(v >= 0.1 && v <= 20.0))
-        throw wvc::InputError("--step-mm wants a number of millimetres from 0.1 to 20, not '" +
-                              text + "'");
-    return v;
-}
-
-Arguments parseArguments(int argc, char** argv) {
-    Arguments a;
-    for (int n = 1; n < argc; ++n) {
-        const std::string arg = argv[n];
-        const bool hasValue = n + 1 < argc;
-        if (arg == "-h" || arg == "--help") {
-            a.help = true;
-        } else if (arg == "--force") {
-            a.force = true;
-        } else if (arg == "-o" || arg == "--output") {
-            if (!hasValue)
-                throw wvc::InputError("-o needs a study folder; " + std::string(kUsage));
-            a.studyDir = argv[++n];
-        } else if (arg == "--step-mm") {
-            if (!hasValue)
-                throw wvc::InputError("--step-mm needs a value; " + std::string(kUsage));
-            a.stepMm = parseStep(argv[++n]);
-        } else if (arg == "--series") {
-            if (!hasValue || std::string(argv[n + 1]).empty())
-                throw wvc::InputError("--series needs a series number or UID; " +
-                                      std::string(kUsage));
-            a.series = argv[++n];
-        } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
-            throw wvc::InputError("unknown option '" + arg + "'; " + kUsage);
-        } else if (a.input.empty()) {
-            a.input = arg;
-        } else {
-            throw wvc::InputError("more than one input ('" + a.input + "', '" + arg + "'); " +
-                                  kUsage);
-        }
-    }
-    if (!a.help && (a.input.empty() || a.studyDir.empty()))
-        throw wvc::InputError(std::string(a.input.empty() ? "no input" : "no -o STUDY_DIR") + "; " +
-                              kUsage);
-    return a;
-}
-
 /// Whether two paths name the same file or folder (the same text when one cannot be resolved).
 bool sameFile(const std::string& a, const std::string& b) {
     char ra[PATH_MAX], rb[PATH_MAX];
@@ -97,7 +42,7 @@ bool sameFile(const std::string& a, const std::string& b) {
 }
 
 /// True (after saying so) when the study folder already holds a valid study of this input.
-bool reuseExisting(const Arguments& a) {
+bool reuseExisting(const wvc::PrepareOptions& a) {
     if (a.force || !wvc::StudyFolder::exists(a.studyDir))
         return false;
     wvc::Study existing;
@@ -122,7 +67,7 @@ bool reuseExisting(const Arguments& a) {
     return true;
 }
 
-int run(const Arguments& a) {
+int run(const wvc::PrepareOptions& a) {
     if (reuseExisting(a))
         return 0;
     wvc::PreparationOptions options;
@@ -161,11 +106,10 @@ int fail(const std::string& message, int code) {
 int main(int argc, char** argv) {
     vtkOutputWindow::SetInstance(vtkSmartPointer<QuietOutputWindow>::New());
     try {
-        const Arguments a = parseArguments(argc, argv);
-        if (a.help) {
-            std::cout << kUsage << "\n";
+        const wvc::PrepareOptions a =
+            wvc::PrepareOptions::parse(std::vector<std::string>(argv + 1, argv + argc));
+        if (a.help) // parse printed the usage
             return 0;
-        }
         return run(a);
     } catch (const wvc::Error& e) {
         return fail(e.what(), e.exitCode());

@@ -1,5 +1,6 @@
 #include "RenderOptions.h"
 
+#include "wvc/cli/CommandLine.h"
 #include "wvc/core/Error.h"
 
 #include <cstdlib>
@@ -77,51 +78,48 @@ const char* RenderOptions::usage() {
 
 RenderOptions RenderOptions::parse(const std::vector<std::string>& args) {
     RenderOptions o;
-    bool haveView = false, haveSize = false, haveFrames = false;
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size())
-                throw InputError(a + " needs a value");
-            return args[++i];
-        };
-        if (a == "--view") {
-            const std::string& v = value();
-            o.composed = v == "composed";
-            if (!o.composed)
-                o.view = parseView(v, "--view");
-            haveView = true;
-        } else if (a == "--frames") {
-            parseFrames(value(), o), haveFrames = true;
-        } else if (a == "--size") {
-            parseSize(value(), o), haveSize = true;
-        } else if (a == "-o" || a == "--output") {
-            o.outDir = value();
-        } else if (a == "--main-view") {
-            o.mainView = parseView(value(), "--main-view");
-        } else if (a == "--overlay") {
-            o.overlay = true;
-        } else if (a == "--no-skip") {
-            o.skipping = false;
-        } else if (a == "--mapper") {
-            const std::string& m = value();
-            if (m != "wvc" && m != "vtk")
-                throw InputError("--mapper must be wvc or vtk, got '" + m + "'");
-            o.vtkMapper = m == "vtk";
-        } else if (a == "--direction") {
-            const std::string& d = value();
-            if (d != "forward" && d != "backward")
-                throw InputError("--direction must be forward or backward, got '" + d + "'");
-            o.direction = d == "forward" ? 1 : -1;
-        } else if (!a.empty() && a[0] == '-') {
-            throw InputError("unknown option '" + a + "'");
-        } else if (o.studyDir.empty()) {
-            o.studyDir = a;
-        } else {
-            throw InputError("unexpected argument '" + a + "'");
-        }
+    std::string view, frames, size, mainView, mapper, direction;
+    CLI::App app("wvc-render");
+    cli::configure(app);
+    app.add_option("--view", view);
+    app.add_option("--frames", frames);
+    app.add_option("--size", size);
+    app.add_option("-o,--output", o.outDir);
+    app.add_option("--main-view", mainView);
+    app.add_flag("--overlay", o.overlay);
+    app.add_flag("!--no-skip", o.skipping);
+    app.add_option("--mapper", mapper);
+    app.add_option("--direction", direction);
+    app.add_option("study", o.studyDir);
+    cli::Wording wording;
+    wording.usage = usage();
+    if (!cli::parse(app, args, wording)) {
+        o.help = true;
+        return o;
     }
-    checkComplete(o, haveView, haveSize, haveFrames);
+    const bool haveView = app.count("--view") > 0;
+    if (haveView) {
+        o.composed = view == "composed";
+        if (!o.composed)
+            o.view = parseView(view, "--view");
+    }
+    if (app.count("--frames"))
+        parseFrames(frames, o);
+    if (app.count("--size"))
+        parseSize(size, o);
+    if (app.count("--main-view"))
+        o.mainView = parseView(mainView, "--main-view");
+    if (app.count("--mapper")) {
+        if (mapper != "wvc" && mapper != "vtk")
+            throw InputError("--mapper must be wvc or vtk, got '" + mapper + "'");
+        o.vtkMapper = mapper == "vtk";
+    }
+    if (app.count("--direction")) {
+        if (direction != "forward" && direction != "backward")
+            throw InputError("--direction must be forward or backward, got '" + direction + "'");
+        o.direction = direction == "forward" ? 1 : -1;
+    }
+    checkComplete(o, haveView, app.count("--size") > 0, app.count("--frames") > 0);
     return o;
 }
 

@@ -24,6 +24,7 @@ struct RenderOptions {
     bool skipping = true;
     bool vtkMapper = false;
     int direction = 1;
+    bool help = false; ///< -h/--help: parse() printed the usage
 
     static RenderOptions parse(const std::vector<std::string>& args);
     static const char* usage();

@@ -61,12 +61,10 @@ int main(int argc, char** argv) {
     if (!vtkLog || std::string(vtkLog) != "1")
         vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
     try {
-        const std::vector<std::string> args(argv + 1, argv + argc);
-        if (!args.empty() && (args[0] == "-h" || args[0] == "--help")) {
-            std::cout << wvc::RenderOptions::usage() << "\n";
-            return 0;
-        }
-        run(wvc::RenderOptions::parse(args));
+        const wvc::RenderOptions o =
+            wvc::RenderOptions::parse(std::vector<std::string>(argv + 1, argv + argc));
+        if (!o.help) // else parse printed the usage
+            run(o);
         return 0;
     } catch (const wvc::Error& e) {
         std::cerr << "wvc-render: " << e.what() << "\n";

@@ -1,5 +1,6 @@
 #include "ServerOptions.h"
 
+#include "wvc/cli/CommandLine.h"
 #include "wvc/core/Error.h"
 #include "wvc/protocol/Wire.h"
 
@@ -46,34 +47,31 @@ std::uint8_t parseViewerSize(const std::string& text) {
 
 ServerOptions ServerOptions::parse(const std::vector<std::string>& args) {
     ServerOptions o;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        const auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size())
-                throw InputError(a + " needs a value");
-            return args[++i];
-        };
-        if (a == "--listen")
-            o.listen = value();
-        else if (a == "--port")
-            o.port = parsePort(value());
-        else if (a == "--token")
-            o.token = value();
-        else if (a == "--tls-cert")
-            o.tlsCert = value();
-        else if (a == "--tls-key")
-            o.tlsKey = value();
-        else if (a == "--viewer-codec")
-            o.viewerCodec = parseViewerCodec(value());
-        else if (a == "--viewer-size")
-            o.viewerSize = parseViewerSize(value());
-        else if (!a.empty() && a[0] == '-')
-            throw InputError("unknown option " + a + " (see --help)");
-        else if (o.studyDir.empty())
-            o.studyDir = a;
-        else
-            throw InputError("more than one study folder given: " + a);
+    std::string port, viewerCodec, viewerSize;
+    CLI::App app("wvc-server");
+    cli::configure(app);
+    app.add_option("--listen", o.listen);
+    app.add_option("--port", port);
+    app.add_option("--token", o.token);
+    app.add_option("--tls-cert", o.tlsCert);
+    app.add_option("--tls-key", o.tlsKey);
+    app.add_option("--viewer-codec", viewerCodec);
+    app.add_option("--viewer-size", viewerSize);
+    app.add_option("study", o.studyDir);
+    cli::Wording wording;
+    wording.usage = usage();
+    wording.unknownOption = "unknown option %s (see --help)";
+    wording.extraArgument = "more than one study folder given: %s";
+    if (!cli::parse(app, args, wording)) {
+        o.help = true;
+        return o;
     }
+    if (app.count("--port"))
+        o.port = parsePort(port);
+    if (app.count("--viewer-codec"))
+        o.viewerCodec = parseViewerCodec(viewerCodec);
+    if (app.count("--viewer-size"))
+        o.viewerSize = parseViewerSize(viewerSize);
     if (o.studyDir.empty())
         throw InputError("no study folder given (see --help)");
     if (o.tlsCert.empty() != o.tlsKey.empty())

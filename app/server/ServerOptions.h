@@ -19,6 +19,7 @@ struct ServerOptions {
     std::string tlsKey;
     std::optional<std::uint8_t> viewerCodec; ///< codec wire value every new viewer gets
     std::optional<std::uint8_t> viewerSize;  ///< frame size mode every new viewer gets
+    bool help = false;                       ///< -h/--help: parse() printed the usage
 
     static ServerOptions parse(const std::vector<std::string>& args);
     static const char* usage();

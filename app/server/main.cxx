@@ -71,6 +71,8 @@ int run(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     const wvc::ServerOptions options =
         wvc::ServerOptions::parse(std::vector<std::string>(argv + 1, argv + argc));
+    if (options.help) // parse printed the usage
+        return 0;
     const wvc::Study study = wvc::StudyFolder::read(options.studyDir);
     // The OpenGL context is created, used and destroyed on the render thread only. One probe
     // frame there makes a server that cannot render (no display, no OpenGL 3.2) fail at start
@@ -97,13 +99,6 @@ int run(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "-h" || a == "--help") {
-            std::cout << wvc::ServerOptions::usage() << "\n";
-            return 0;
-        }
-    }
     try {
         return run(argc, argv);
     } catch (const wvc::Error& e) {
