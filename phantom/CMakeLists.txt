@@ -8,7 +8,7 @@ if(WVC_PHANTOM_SOURCES)
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(wvc_phantom PUBLIC wvc_core
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
-    VTK::ImagingCore VTK::ImagingStencil VTK::IOImage VTK::IOLegacy
+    VTK::ImagingCore VTK::ImagingStencil VTK::IOImage VTK::IOLegacy VTK::IOXML
     VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling
     PRIVATE VTK::DICOM nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads)
 endif()

@@ -18,6 +18,6 @@ target_include_directories(wvc_rendering PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(wvc_rendering PUBLIC wvc_study wvc_core
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
   VTK::RenderingFreeType VTK::RenderingAnnotation VTK::InteractionStyle VTK::ImagingCore
-  VTK::FiltersSources VTK::IOImage VTK::IOXML glm::glm)
+  VTK::FiltersSources VTK::FiltersCore VTK::IOImage VTK::IOXML glm::glm)
 vtk_module_autoinit(TARGETS wvc_rendering MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::RenderingFreeType VTK::InteractionStyle)

@@ -17,13 +17,33 @@
 
 namespace {
 
-const char* const kUsage = "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR] "
-                           "[--size full|medium|small] [--seed N]";
+/// The first line of the usage, quoted in one-line refusals.
+const char* const kShortUsage =
+    "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR] [--size full|medium|small] [--seed N]";
+const char* const kUsage =
+    "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR] [--size full|medium|small] [--seed N]\n"
+    "                   [--submerged] [--kissing] [--stomach] [--oral-contrast] [--collapsed]\n"
+    "                   [--tangled-sigmoid] [--rectal-tube] [--table] [--hard-cases]\n"
+    "       wvc-phantom --colon-model SURFACE.vtk --spacing MM -o CT.nii.gz [--max-dim N]\n"
+    "Hard cases seen on real scans (any combination; --hard-cases turns all on):\n"
+    "  --submerged        >= 150 mm of the descending colon filled with tagged fluid\n"
+    "  --kissing          two sigmoid loops whose walls touch over >= 20 mm\n"
+    "  --stomach          a large stomach gas bubble under the left diaphragm\n"
+    "  --oral-contrast    contrast-filled small-bowel loops lying against the colon\n"
+    "  --collapsed        a 40 mm collapsed colon segment\n"
+    "  --tangled-sigmoid  a redundant sigmoid whose loops pile up in the pelvis\n"
+    "  --rectal-tube      a rectal catheter with its balloon in the rectum\n"
+    "  --table            the CT table (with air inside) under the patient\n"
+    "--colon-model voxelizes a closed colon surface (VTK legacy polydata, mm) into a CT with\n"
+    "air inside it, at --spacing mm (no axis over --max-dim voxels, default 256).";
 
 struct Arguments {
     std::string output;
     std::string dicomFolder;
     wvc::PhantomOptions options;
+    std::string colonModel;
+    double spacingMm = 0;
+    int maxDim = 256;
     bool help = false;
 };
 
@@ -40,6 +60,34 @@ std::uint32_t parseSeed(const std::string& text) {
     return static_cast<std::uint32_t>(v);
 }
 
+double parseNumber(const std::string& text, const char* option, double lo, double hi) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(v >= lo && v <= hi))
+        throw wvc::InputError(std::string(option) + " needs a number from " +
+                              std::to_string(int(lo)) + " to " + std::to_string(int(hi)) +
+                              ", got '" + text + "'");
+    return v;
+}
+
+/// The --colon-model options: a surface, its voxel spacing and grid limit, a NIfTI output.
+void parseModelOptions(Arguments& a, const std::string& spacing, const std::string& maxDim) {
+    if (a.colonModel.empty()) {
+        if (!spacing.empty() || !maxDim.empty())
+            throw wvc::InputError("--spacing and --max-dim go with --colon-model");
+        return;
+    }
+    if (spacing.empty())
+        throw wvc::InputError("--colon-model needs --spacing MM");
+    a.spacingMm = parseNumber(spacing, "--spacing", 0.2, 20);
+    if (!maxDim.empty())
+        a.maxDim = int(parseNumber(maxDim, "--max-dim", 16, 1024));
+    if (a.options.hard.any())
+        throw wvc::InputError("the hard cases are for the synthetic phantom, not --colon-model");
+    if (a.output.empty() || !a.dicomFolder.empty())
+        throw wvc::InputError("--colon-model writes NIfTI only: give -o CT.nii.gz");
+}
+
 Arguments parseArguments(int argc, char** argv) {
     Arguments a;
     std::string size, seed;
@@ -49,11 +97,26 @@ Arguments parseArguments(int argc, char** argv) {
     app.add_option("--dicom", a.dicomFolder);
     app.add_option("--size", size);
     app.add_option("--seed", seed);
+    wvc::PhantomHardCases& h = a.options.hard;
+    app.add_flag("--submerged", h.submerged);
+    app.add_flag("--kissing", h.kissing);
+    app.add_flag("--stomach", h.stomach);
+    app.add_flag("--oral-contrast", h.oralContrast);
+    app.add_flag("--collapsed", h.collapsed);
+    app.add_flag("--tangled-sigmoid", h.tangledSigmoid);
+    app.add_flag("--rectal-tube", h.rectalTube);
+    app.add_flag("--table", h.table);
+    bool allHard = false;
+    app.add_flag("--hard-cases", allHard);
+    std::string spacing, maxDim;
+    app.add_option("--colon-model", a.colonModel);
+    app.add_option("--spacing", spacing);
+    app.add_option("--max-dim", maxDim);
     wvc::cli::Wording wording;
     wording.usage = kUsage;
-    wording.unknownOption = std::string("unknown argument '%s' (") + kUsage + ")";
+    wording.unknownOption = std::string("unknown argument '%s' (") + kShortUsage + ")";
     wording.extraArgument = wording.unknownOption;
-    wording.missingValue = std::string("%s needs a value (") + kUsage + ")";
+    wording.missingValue = std::string("%s needs a value (") + kShortUsage + ")";
     if (!wvc::cli::parse(app, argc, argv, wording)) {
         a.help = true;
         return a;
@@ -62,8 +125,11 @@ Arguments parseArguments(int argc, char** argv) {
         a.options.size = wvc::parsePhantomSize(size);
     if (app.count("--seed"))
         a.options.seed = parseSeed(seed);
+    if (allHard)
+        a.options.hard = wvc::PhantomHardCases::all();
+    parseModelOptions(a, spacing, maxDim);
     if (a.output.empty() && a.dicomFolder.empty())
-        throw wvc::InputError(std::string("no output given (") + kUsage + ")");
+        throw wvc::InputError(std::string("no output given (") + kShortUsage + ")");
     while (a.dicomFolder.size() > 1 && a.dicomFolder.back() == '/')
         a.dicomFolder.pop_back();
     return a;
@@ -105,6 +171,18 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+int voxelizeModel(const Arguments& args) {
+    auto t0 = std::chrono::steady_clock::now();
+    const auto surface = wvc::readColonSurface(args.colonModel);
+    const wvc::Phantom phantom = wvc::voxelizeColonSurface(surface, args.spacingMm, args.maxDim);
+    const auto& t = phantom.truth;
+    std::printf("voxelized %s at %.2f mm into %dx%dx%d in %.1f s\n", args.colonModel.c_str(),
+                t.spacingMm[0], t.dims[0], t.dims[1], t.dims[2], secondsSince(t0));
+    wvc::writePhantom(phantom, args.output);
+    reportNifti(phantom, args.output, secondsSince(t0));
+    return 0;
+}
+
 int run(int argc, char** argv) {
     const Arguments args = parseArguments(argc, argv);
     if (args.help) // parse printed the usage
@@ -117,6 +195,8 @@ int run(int argc, char** argv) {
     if (!args.dicomFolder.empty())
         checkDicomFolder(args.dicomFolder);
     auto t0 = std::chrono::steady_clock::now();
+    if (!args.colonModel.empty())
+        return voxelizeModel(args);
     const wvc::Phantom phantom = wvc::generatePhantom(args.options);
     std::printf("generated the %s phantom in %.1f s\n", phantom.truth.size.c_str(),
                 secondsSince(t0));

@@ -26,7 +26,8 @@ cli::Wording wording() {
     w.usage = PrepareOptions::usage();
     w.suffix = std::string("; ") + PrepareOptions::usage();
     w.missingValueOf = {{"--output", "-o needs a study folder"},
-                        {"--series", "--series needs a series number or UID"}};
+                        {"--series", "--series needs a series number or UID"},
+                        {"--corrections", "--corrections needs a corrections.json file"}};
     return w;
 }
 
@@ -34,7 +35,7 @@ cli::Wording wording() {
 
 const char* PrepareOptions::usage() {
     return "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series "
-           "NUMBER|UID|DESC]";
+           "NUMBER|UID|DESC] [--corrections FILE]";
 }
 
 PrepareOptions PrepareOptions::parse(const std::vector<std::string>& args) {
@@ -47,12 +48,15 @@ PrepareOptions PrepareOptions::parse(const std::vector<std::string>& args) {
     app.add_option("-o,--output", o.studyDir);
     app.add_option("--step-mm", step);
     app.add_option("--series", o.series);
+    app.add_option("--corrections", o.corrections);
     app.add_option("input", inputs);
     const cli::Wording w = wording();
     if (!cli::parse(app, args, w)) {
         o.help = true;
         return o;
     }
+    if (app.count("--corrections") && o.corrections.empty())
+        throw InputError(w.missingValueOf.at("--corrections") + w.suffix);
     if (app.count("--series") && o.series.empty())
         throw InputError(w.missingValueOf.at("--series") + w.suffix);
     if (inputs.size() > 1)

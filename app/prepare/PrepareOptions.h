@@ -12,8 +12,9 @@ struct PrepareOptions {
     std::string input, studyDir;
     bool force = false;
     double stepMm = 1.0;
-    std::string series; ///< DICOM SeriesNumber or SeriesInstanceUID; empty: most slices
-    bool help = false;  ///< -h/--help: parse() printed the usage
+    std::string series;      ///< DICOM SeriesNumber or SeriesInstanceUID; empty: most slices
+    std::string corrections; ///< --corrections FILE (corrections.json); empty: none
+    bool help = false;       ///< -h/--help: parse() printed the usage
 
     static PrepareOptions parse(const std::vector<std::string>& args);
     static const char* usage();

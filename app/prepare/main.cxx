@@ -1,11 +1,14 @@
 /// @file main.cxx
-/// @brief `wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series S]`: prepares a CT
-/// colonography scan into a study folder. Needs no display. One line per stage on stdout; any
-/// failure is one line on stderr and the exit code of its kind (2 input, 3 no colon, 4 io).
+/// @brief `wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series S]
+/// [--corrections FILE]`: prepares a CT colonography scan into a study folder and applies the
+/// radiologist's corrections (FILE, or the folder's own corrections.json when it is prepared
+/// again). Needs no display. One line per stage on stdout; any failure is one line on stderr
+/// and the exit code of its kind (2 input, 3 no colon, 4 io).
 
 #include "PrepareOptions.h"
 
 #include "wvc/core/Error.h"
+#include "wvc/corrections/CorrectionsApplier.h"
 #include "wvc/study/StudyFolder.h"
 #include "wvc/study/StudyPreparation.h"
 
@@ -17,6 +20,7 @@
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <new>
 #include <string>
@@ -41,11 +45,11 @@ bool sameFile(const std::string& a, const std::string& b) {
     return a == b;
 }
 
-/// True (after saying so) when the study folder already holds a valid study of this input.
-bool reuseExisting(const wvc::PrepareOptions& a) {
+/// True (after saying so) when the study folder already holds a valid study of this input,
+/// read into `existing`.
+bool reuseExisting(const wvc::PrepareOptions& a, wvc::Study& existing) {
     if (a.force || !wvc::StudyFolder::exists(a.studyDir))
         return false;
-    wvc::Study existing;
     try {
         existing = wvc::StudyFolder::read(a.studyDir);
     } catch (const wvc::Error& e) {
@@ -67,9 +71,56 @@ bool reuseExisting(const wvc::PrepareOptions& a) {
     return true;
 }
 
+void printSeconds(const char* what, std::chrono::steady_clock::time_point start) {
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.2f", s);
+    std::cout << what << " in " << seconds << " s" << std::endl;
+}
+
+/// The corrections to apply: --corrections FILE, else the study folder's own file when the
+/// study is prepared again (the reader's corrections outlive a new preparation), else none.
+bool correctionsToApply(const wvc::PrepareOptions& a, wvc::Corrections& corrections,
+                        std::string& from) {
+    from = a.corrections.empty() ? wvc::CorrectionsFile::pathIn(a.studyDir) : a.corrections;
+    if (a.corrections.empty() && !std::ifstream(from).good())
+        return false;
+    corrections = wvc::CorrectionsFile::read(from);
+    return true;
+}
+
+void applyCorrections(wvc::Study& study, const wvc::Corrections& corrections,
+                      const std::string& from, double stepMm) {
+    const auto start = std::chrono::steady_clock::now();
+    wvc::CorrectionsApplier::Options options;
+    options.stepMm = stepMm;
+    const wvc::CorrectionOutcome outcome =
+        wvc::CorrectionsApplier::apply(study, corrections, options);
+    std::cout << "corrections from " << from << ": " << corrections.include.size() << " included, "
+              << corrections.exclude.size() << " excluded, " << corrections.waypointsMm.size()
+              << " waypoint(s); " << outcome.voxelsAdded << " lumen voxels added, "
+              << outcome.voxelsRemoved << " removed" << std::endl;
+    for (const std::string& note : outcome.notes)
+        std::cout << "note: " << note << std::endl;
+    printSeconds("corrections applied", start);
+}
+
 int run(const wvc::PrepareOptions& a) {
-    if (reuseExisting(a))
+    wvc::Corrections corrections;
+    std::string correctionsFrom;
+    const bool correct = correctionsToApply(a, corrections, correctionsFrom);
+    wvc::Study existing;
+    if (reuseExisting(a, existing)) {
+        if (a.corrections.empty())
+            return 0;
+        applyCorrections(existing, corrections, correctionsFrom, a.stepMm);
+        const auto start = std::chrono::steady_clock::now();
+        wvc::StudyFolder::write(a.studyDir, existing);
+        wvc::CorrectionsFile::write(wvc::CorrectionsFile::pathIn(a.studyDir), corrections);
+        printSeconds(("study written to " + a.studyDir).c_str(), start);
         return 0;
+    }
     wvc::PreparationOptions options;
     options.stepMm = a.stepMm;
     options.dicomSeries = a.series;
@@ -82,13 +133,13 @@ int run(const wvc::PrepareOptions& a) {
     wvc::Study study = wvc::prepareStudy(a.input, options);
     for (const std::string& note : study.info.notes) // what preparation decided, and why
         std::cout << "note: " << note << std::endl;
+    if (correct)
+        applyCorrections(study, corrections, correctionsFrom, a.stepMm);
     const auto start = std::chrono::steady_clock::now();
     wvc::StudyFolder::write(a.studyDir, study);
-    const double writeS =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    char seconds[32];
-    std::snprintf(seconds, sizeof seconds, "%.2f", writeS);
-    std::cout << "study written to " << a.studyDir << " in " << seconds << " s" << std::endl;
+    if (correct)
+        wvc::CorrectionsFile::write(wvc::CorrectionsFile::pathIn(a.studyDir), corrections);
+    printSeconds(("study written to " + a.studyDir).c_str(), start);
     return 0;
 }
 

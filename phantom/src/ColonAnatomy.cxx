@@ -50,17 +50,29 @@ const BasePoint kBasePath[] = {
 };
 const double kSegmentRadius[kSegmentCount] = {21, 13.5, 16, 17, 19, 19, 21, 23.5};
 
-std::vector<PathControlPoint> jitteredControlPoints(PhantomRandom& rng, double amount) {
-    std::vector<PathControlPoint> points;
-    for (const BasePoint& b : kBasePath) {
-        PathControlPoint c;
-        c.p = Vec3(b.x + amount * rng.uniform(-5, 5), b.y + amount * rng.uniform(-5, 5),
-                   b.z + amount * rng.uniform(-5, 5));
-        c.radiusMm = kSegmentRadius[b.segment] * (1.0 + amount * rng.uniform(-0.06, 0.06));
-        c.segment = b.segment;
-        points.push_back(c);
-    }
-    return points;
+/// The tangled variant of the sigmoid (replaces kBasePath[2..9]): a redundant sigmoid of
+/// about 45 cm in two loops stacked in the pelvis, the lower one dipping almost to the
+/// rectum's level, the loops lying against each other.
+const BasePoint kTangledSigmoid[] = {
+    {6, 18, -98, kSigmoid},     {-18, -4, -92, kSigmoid},   {-42, -22, -108, kSigmoid},
+    {-44, -46, -132, kSigmoid}, {-16, -58, -146, kSigmoid}, {18, -52, -146, kSigmoid},
+    {40, -30, -132, kSigmoid},  {34, -8, -116, kSigmoid},   {8, -22, -104, kSigmoid},
+    {-22, -40, -84, kSigmoid},  {-14, -62, -66, kSigmoid},  {20, -64, -72, kSigmoid},
+    {46, -44, -90, kSigmoid},   {60, -14, -104, kSigmoid},  {64, 0, -108, kSigmoid},
+};
+constexpr int kSigmoidFirst = 2, kSigmoidEnd = 10; ///< kBasePath's sigmoid points
+/// The splenic flexure's top and the transverse colon (kBasePath[13..17]) hang this much
+/// lower when there is a stomach above them.
+constexpr int kStomachRoomFirst = 13, kStomachRoomEnd = 18;
+constexpr double kStomachRoomMm = 40.0;
+
+PathControlPoint jittered(PhantomRandom& rng, const BasePoint& b, double amount) {
+    PathControlPoint c;
+    c.p = Vec3(b.x + amount * rng.uniform(-5, 5), b.y + amount * rng.uniform(-5, 5),
+               b.z + amount * rng.uniform(-5, 5));
+    c.radiusMm = kSegmentRadius[b.segment] * (1.0 + amount * rng.uniform(-0.06, 0.06));
+    c.segment = b.segment;
+    return c;
 }
 
 bool keepsClearOfItself(const std::vector<PathSample>& s, double wallMm) {
@@ -77,9 +89,11 @@ bool keepsClearOfItself(const std::vector<PathSample>& s, double wallMm) {
     return true;
 }
 
+} // namespace
+
 /// Every bend's radius of curvature (from tangents 4 mm apart) is at least 85% of the
 /// tube radius, so the path stays central and the tube does not fold over itself.
-bool bendsGently(const std::vector<PathSample>& s) {
+bool colon_anatomy::bendsGently(const std::vector<PathSample>& s) {
     const std::size_t stride = 4;
     for (std::size_t i = stride; i + stride < s.size(); ++i) {
         const double turn = (s[i + stride].tangent - s[i - stride].tangent).norm();
@@ -92,7 +106,7 @@ bool bendsGently(const std::vector<PathSample>& s) {
 
 /// The lumen and wall stay clear of the spine and the lungs and inside the volume; wall
 /// and pericolic fat stay inside the body's soft-tissue interior.
-bool keepsClearOfBody(const PathSample& p, double wallMm, double haloMm) {
+bool colon_anatomy::keepsClearOfBody(const PathSample& p, double wallMm, double haloMm) {
     const double tube = p.radiusMm + wallMm;
     const double dySpine = p.p.y - BodyModel::kVertebraY;
     const double spineClear = BodyModel::kVertebraRadius + tube + 2;
@@ -102,6 +116,8 @@ bool keepsClearOfBody(const PathSample& p, double wallMm, double haloMm) {
         return false;
     return p.p.z + tube < BodyModel::lungFloorMinZ() - 8 && p.p.z - tube > -175;
 }
+
+namespace {
 
 std::vector<HaustralFold> placeFolds(PhantomRandom& rng, const ColonPath& path) {
     std::vector<HaustralFold> folds;
@@ -224,10 +240,25 @@ bool pocketFits(const GasPocketSpec& g, const ColonAnatomy& a) {
     for (const GasPocketSpec& o : a.pockets)
         if ((o.center - g.center).norm() < o.radiusMm + g.radiusMm + 4)
             return false;
+    for (const BowelLoopSpec& loop : a.contrastLoops)
+        for (const Vec3& p : loop.axis)
+            if ((p - g.center).norm() < loop.radiusMm + loop.wallMm + g.radiusMm + 4)
+                return false;
+    if (a.stomach.present) {
+        const Vec3 d = g.center - a.stomach.center;
+        const Vec3& r = a.stomach.semiAxesMm;
+        const double grow = a.stomach.wallMm + g.radiusMm + 6;
+        const double q = std::pow(d.x / (r.x + grow), 2) + std::pow(d.y / (r.y + grow), 2) +
+                         std::pow(d.z / (r.z + grow), 2);
+        if (q < 1.0)
+            return false;
+    }
     return true;
 }
 
-void placePockets(PhantomRandom& rng, ColonAnatomy& a) {
+} // namespace
+
+void colon_anatomy::placePockets(PhantomRandom& rng, ColonAnatomy& a) {
     const int wanted = rng.uniformInt(6, 8);
     for (int attempt = 0; attempt < 2000 && static_cast<int>(a.pockets.size()) < wanted;
          ++attempt) {
@@ -239,35 +270,48 @@ void placePockets(PhantomRandom& rng, ColonAnatomy& a) {
     }
 }
 
+namespace {
+
 ColonPath validPath(PhantomRandom& rng, double wallMm, double haloMm) {
     for (int attempt = 0; attempt < 40; ++attempt) {
-        ColonPath path(jitteredControlPoints(rng, 1.0), kPathStepMm);
+        ColonPath path(colon_anatomy::controlPoints(rng, 1.0, false, false), kPathStepMm);
         if (colonPathIsValid(path, wallMm, haloMm))
             return path;
     }
-    return ColonPath(jitteredControlPoints(rng, 0.0), kPathStepMm); // the base path is valid
+    // the base path is valid
+    return ColonPath(colon_anatomy::controlPoints(rng, 0.0, false, false), kPathStepMm);
 }
 
 } // namespace
 
-const char* colonSegmentName(int segment) {
-    static const char* const names[kSegmentCount] = {
-        "rectum",     "sigmoid",         "descending", "splenic flexure",
-        "transverse", "hepatic flexure", "ascending",  "cecum"};
-    return segment >= 0 && segment < kSegmentCount ? names[segment] : "unknown";
+std::vector<PathControlPoint> colon_anatomy::controlPoints(PhantomRandom& rng, double jitter,
+                                                           bool tangledSigmoid, bool stomach) {
+    std::vector<PathControlPoint> points;
+    const int count = int(sizeof kBasePath / sizeof kBasePath[0]);
+    for (int b = 0; b < count; ++b) {
+        if (tangledSigmoid && b == kSigmoidFirst)
+            for (const BasePoint& t : kTangledSigmoid)
+                points.push_back(jittered(rng, t, jitter));
+        if (tangledSigmoid && b >= kSigmoidFirst && b < kSigmoidEnd)
+            continue;
+        BasePoint base = kBasePath[b];
+        // The stomach lies above the transverse colon: room for it under the diaphragm.
+        if (stomach && b >= kStomachRoomFirst && b < kStomachRoomEnd)
+            base.z -= kStomachRoomMm;
+        points.push_back(jittered(rng, base, jitter));
+    }
+    return points;
 }
 
-bool colonPathIsValid(const ColonPath& path, double wallMm, double haloMm) {
-    for (const PathSample& s : path.samples())
-        if (!keepsClearOfBody(s, wallMm, haloMm))
-            return false;
-    return bendsGently(path.samples()) && keepsClearOfItself(path.samples(), wallMm);
+std::array<int, 4> colon_anatomy::kissingLimbs(bool tangledSigmoid) {
+    // Plain sigmoid: its first limb (control points 3-4) and its last (7-8) close the loop
+    // over its apex. Tangled: the lower loop's two limbs (points 4-5 and 8-9).
+    if (tangledSigmoid)
+        return {kSigmoidFirst + 2, kSigmoidFirst + 3, kSigmoidFirst + 6, kSigmoidFirst + 7};
+    return {3, 4, 7, 8};
 }
 
-ColonAnatomy buildColonAnatomy(std::uint32_t seed) {
-    PhantomRandom rng(seed);
-    ColonAnatomy a;
-    a.path = validPath(rng, a.wallMm, a.haloMm);
+void colon_anatomy::dressPath(PhantomRandom& rng, ColonAnatomy& a) {
     a.folds = placeFolds(rng, a.path);
     a.foldAtSample = foldsPerSample(a.path, a.folds);
     a.polyps.push_back(placePolyp(rng, a, kSigmoid, 6.0));
@@ -279,7 +323,28 @@ ColonAnatomy buildColonAnatomy(std::uint32_t seed) {
     if (rng.uniform() < 0.5)
         a.pools.push_back(placePool(rng, a.path, kRectum));
     a.fluidLevelAtSample = fluidLevels(a.path, a.pools);
-    placePockets(rng, a);
+}
+
+const char* colonSegmentName(int segment) {
+    static const char* const names[kSegmentCount] = {
+        "rectum",     "sigmoid",         "descending", "splenic flexure",
+        "transverse", "hepatic flexure", "ascending",  "cecum"};
+    return segment >= 0 && segment < kSegmentCount ? names[segment] : "unknown";
+}
+
+bool colonPathIsValid(const ColonPath& path, double wallMm, double haloMm) {
+    for (const PathSample& s : path.samples())
+        if (!colon_anatomy::keepsClearOfBody(s, wallMm, haloMm))
+            return false;
+    return colon_anatomy::bendsGently(path.samples()) && keepsClearOfItself(path.samples(), wallMm);
+}
+
+ColonAnatomy buildColonAnatomy(std::uint32_t seed) {
+    PhantomRandom rng(seed);
+    ColonAnatomy a;
+    a.path = validPath(rng, a.wallMm, a.haloMm);
+    colon_anatomy::dressPath(rng, a);
+    colon_anatomy::placePockets(rng, a);
     return a;
 }
 

@@ -60,6 +60,24 @@ ColonPath::ColonPath(const std::vector<PathControlPoint>& points, double stepMm)
     computeFrames();
 }
 
+ColonPath ColonPath::fromSamples(const std::vector<PathSample>& samples, double stepMm) {
+    ColonPath path;
+    path.step_ = stepMm;
+    if (samples.size() < 2)
+        return path;
+    std::vector<Vec3> dense;
+    std::vector<double> radius;
+    std::vector<int> segment;
+    for (const PathSample& s : samples) {
+        dense.push_back(s.p);
+        radius.push_back(s.radiusMm);
+        segment.push_back(s.segment);
+    }
+    path.resample(dense, radius, segment);
+    path.computeFrames();
+    return path;
+}
+
 void ColonPath::smoothAndResample() {
     // Gaussian smoothing along the arc length rounds off tight bends between control points;
     // ends are extended by point reflection so that they keep their direction.

@@ -33,6 +33,9 @@ public:
     ColonPath() = default;
     /// Spline through `points` (at least 2), resampled every `stepMm`.
     ColonPath(const std::vector<PathControlPoint>& points, double stepMm);
+    /// The path through already dense samples (positions, radii and segments of another
+    /// path after a deformation), resampled every `stepMm` with fresh frames.
+    static ColonPath fromSamples(const std::vector<PathSample>& samples, double stepMm);
 
     const std::vector<PathSample>& samples() const { return samples_; }
     double lengthMm() const { return samples_.empty() ? 0.0 : samples_.back().s; }

@@ -11,11 +11,16 @@
 #include <vtkImageStencilToImage.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
 #include <vtkPolyDataToImageStencil.h>
 #include <vtkTriangleFilter.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 namespace wvc {
 
@@ -23,7 +28,6 @@ namespace {
 
 constexpr double kBodyMarginMm = 20.0; ///< soft tissue around the colon's bounding box
 constexpr double kAirMarginMm = 10.0;  ///< air between the body box and the grid edge
-constexpr int kMaxDim = 256;
 constexpr double kNoiseSigmaHu = 10.0;
 constexpr std::uint32_t kNoiseSeed = 20240607u;
 
@@ -55,7 +59,7 @@ vtkSmartPointer<vtkPolyData> closedSurface(vtkPolyData* surface) {
     return fill->GetOutput();
 }
 
-VolumeGrid gridAround(const double bounds[6], double spacingMm) {
+VolumeGrid gridAround(const double bounds[6], double spacingMm, int kMaxDim) {
     double extent = 0;
     for (int a = 0; a < 3; ++a)
         extent = std::max(extent, bounds[2 * a + 1] - bounds[2 * a]);
@@ -120,6 +124,39 @@ vtkSmartPointer<vtkImageData> ctFromMask(vtkImageData* mask, const VolumeGrid& g
 
 Phantom voxelizeColonSurface(vtkPolyData* colonSurfaceMm, double spacingMm,
                              const Progress& progress) {
+    return voxelizeColonSurface(colonSurfaceMm, spacingMm, 256, progress);
+}
+
+vtkSmartPointer<vtkPolyData> readColonSurface(const std::string& path) {
+    vtkSmartPointer<vtkPolyData> surface;
+    const bool xml = path.size() > 4 && path.compare(path.size() - 4, 4, ".vtp") == 0;
+    if (xml) {
+        vtkNew<vtkXMLPolyDataReader> reader;
+        if (!reader->CanReadFile(path.c_str()))
+            throw InputError("cannot read the colon surface " + path +
+                             " (not a VTK XML polydata file)");
+        reader->SetFileName(path.c_str());
+        reader->Update();
+        surface = reader->GetOutput();
+    } else {
+        vtkNew<vtkPolyDataReader> reader;
+        reader->SetFileName(path.c_str());
+        if (!reader->OpenVTKFile() || !reader->ReadHeader())
+            throw InputError("cannot read the colon surface " + path +
+                             " (not a VTK legacy polydata file)");
+        reader->CloseVTKFile();
+        reader->Update();
+        surface = reader->GetOutput();
+    }
+    if (!surface || surface->GetNumberOfPolys() == 0)
+        throw InputError("the colon surface " + path + " holds no polygons");
+    return surface;
+}
+
+Phantom voxelizeColonSurface(vtkPolyData* colonSurfaceMm, double spacingMm, int maxDim,
+                             const Progress& progress) {
+    if (maxDim < 16 || maxDim > 2048)
+        throw InputError("voxelization: the grid limit must be 16 to 2048 voxels per axis");
     if (!colonSurfaceMm || colonSurfaceMm->GetNumberOfPolys() == 0)
         throw InputError("colon surface has no polygons");
     if (!(spacingMm > 0.1 && spacingMm < 50))
@@ -131,7 +168,7 @@ Phantom voxelizeColonSurface(vtkPolyData* colonSurfaceMm, double spacingMm,
     for (double b : bounds)
         if (!std::isfinite(b))
             throw InputError("colon surface has non-finite coordinates");
-    const VolumeGrid g = gridAround(bounds, spacingMm);
+    const VolumeGrid g = gridAround(bounds, spacingMm, maxDim);
     progress.check();
     progress("voxelize: stencil", 0.3);
     Phantom phantom;
@@ -151,6 +188,26 @@ Phantom voxelizeColonSurface(vtkPolyData* colonSurfaceMm, double spacingMm,
     t.size = "voxelized";
     progress("voxelize: done", 1.0);
     return phantom;
+}
+
+std::vector<std::array<double, 3>> readColonPath(const std::string& path) {
+    std::ifstream in(path);
+    if (!in)
+        throw IoError("cannot read " + path);
+    const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
+    if (json.is_discarded() || !json.is_object() || !json.contains("points") ||
+        !json.at("points").is_array())
+        throw InputError(path + " is not a path file ({\"points\": [[x, y, z], ...]})");
+    std::vector<std::array<double, 3>> points;
+    for (const auto& p : json.at("points")) {
+        if (!p.is_array() || p.size() != 3 || !p.at(0).is_number() || !p.at(1).is_number() ||
+            !p.at(2).is_number())
+            throw InputError(path + ": a path point is not [x, y, z]");
+        points.push_back({p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()});
+    }
+    if (points.size() < 2)
+        throw InputError(path + " holds fewer than two path points");
+    return points;
 }
 
 } // namespace wvc

@@ -26,6 +26,55 @@ std::string dirName(const std::string& path) {
     return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
 }
 
+json rangesToJson(const std::vector<PhantomPathRange>& ranges) {
+    json list = json::array();
+    for (const PhantomPathRange& r : ranges)
+        list.push_back({{"first_index", r.firstIndex},
+                        {"last_index", r.lastIndex},
+                        {"length_mm", r.lengthMm}});
+    return list;
+}
+
+std::vector<PhantomPathRange> rangesFromJson(const json& list) {
+    std::vector<PhantomPathRange> ranges;
+    for (const json& r : list)
+        ranges.push_back({r.at("first_index").get<int>(), r.at("last_index").get<int>(),
+                          r.at("length_mm").get<double>()});
+    return ranges;
+}
+
+/// The hard cases asked for and what they made (PhantomTruth's hard-case fields).
+void hardCasesToJson(const PhantomTruth& t, json& j) {
+    const PhantomHardCases& h = t.hard;
+    j["hard_cases"] = {{"submerged", h.submerged},    {"kissing", h.kissing},
+                       {"stomach", h.stomach},        {"oral_contrast", h.oralContrast},
+                       {"collapsed", h.collapsed},    {"tangled_sigmoid", h.tangledSigmoid},
+                       {"rectal_tube", h.rectalTube}, {"table", h.table}};
+    j["submerged_ranges"] = rangesToJson(t.submergedRanges);
+    j["collapsed_ranges"] = rangesToJson(t.collapsedRanges);
+    j["contact_ranges"] = rangesToJson(t.contactRanges);
+    j["stomach_gas_ml"] = t.stomachGasMl;
+    j["distractor_labels"] = {{"1", "stomach"},
+                              {"2", "small-bowel gas"},
+                              {"3", "small-bowel contrast"},
+                              {"4", "rectal tube"},
+                              {"5", "table"}};
+}
+
+void hardCasesFromJson(const json& j, PhantomTruth& t) {
+    if (!j.contains("hard_cases"))
+        return;
+    const json& h = j.at("hard_cases");
+    t.hard = {h.value("submerged", false),   h.value("kissing", false),
+              h.value("stomach", false),     h.value("oral_contrast", false),
+              h.value("collapsed", false),   h.value("tangled_sigmoid", false),
+              h.value("rectal_tube", false), h.value("table", false)};
+    t.submergedRanges = rangesFromJson(j.value("submerged_ranges", json::array()));
+    t.collapsedRanges = rangesFromJson(j.value("collapsed_ranges", json::array()));
+    t.contactRanges = rangesFromJson(j.value("contact_ranges", json::array()));
+    t.stomachGasMl = j.value("stomach_gas_ml", 0.0);
+}
+
 json truthToJson(const PhantomTruth& t, const std::string& ctFile, const std::string& lumenFile) {
     json j;
     j["format"] = "wvc-phantom-truth";
@@ -61,6 +110,8 @@ json truthToJson(const PhantomTruth& t, const std::string& ctFile, const std::st
     j["small_bowel_pockets"] = json::array();
     for (const PhantomGasPocket& g : t.smallBowelPockets)
         j["small_bowel_pockets"].push_back({{"center_mm", g.centerMm}, {"radius_mm", g.radiusMm}});
+    if (t.hard.any())
+        hardCasesToJson(t, j);
     return j;
 }
 
@@ -95,6 +146,7 @@ PhantomTruth truthFromJson(const json& j) {
     t.size = j.value("size", std::string());
     t.seed = j.value("seed", 0u);
     readLists(j, t);
+    hardCasesFromJson(j, t);
     if (t.centerlineMm.size() != t.centerlineIjk.size() ||
         t.centerlineMm.size() != t.radiiMm.size())
         throw InputError("phantom truth: centerline arrays differ in length");
@@ -124,7 +176,12 @@ void writePhantom(const Phantom& phantom, const std::string& ctPath) {
     const std::string lumenPath = stem + ".lumen.nii.gz";
     PhantomNifti::write(phantom.ct, ctPath);
     PhantomNifti::write(phantom.truth.trueLumen, lumenPath);
-    const json j = truthToJson(phantom.truth, baseName(ctPath), baseName(lumenPath));
+    json j = truthToJson(phantom.truth, baseName(ctPath), baseName(lumenPath));
+    if (phantom.truth.distractors) {
+        const std::string distractorPath = stem + ".distractors.nii.gz";
+        PhantomNifti::write(phantom.truth.distractors, distractorPath);
+        j["distractor_file"] = baseName(distractorPath);
+    }
     writeFileAtomically(stem + ".truth.json", j.dump(1) + "\n");
 }
 
@@ -149,6 +206,12 @@ PhantomTruth readPhantomTruth(const std::string& truthJsonPath) {
     const std::string lumenPath = dirName(truthJsonPath) + lumenFile;
     t.trueLumen = PhantomNifti::read(lumenPath);
     checkLumenGrid(t, t.trueLumen, lumenPath);
+    if (j.contains("distractor_file") && j["distractor_file"].is_string()) {
+        const std::string distractorPath =
+            dirName(truthJsonPath) + j["distractor_file"].get<std::string>();
+        t.distractors = PhantomNifti::read(distractorPath);
+        checkLumenGrid(t, t.distractors, distractorPath);
+    }
     return t;
 }
 

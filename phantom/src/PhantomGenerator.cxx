@@ -2,6 +2,7 @@
 
 #include "BodyModel.h"
 #include "ColonAnatomy.h"
+#include "DistractorPainter.h"
 #include "TubeRasterizer.h"
 #include "VolumeFilters.h"
 
@@ -47,7 +48,7 @@ void paintBackground(const VolumeGrid& g, int k, std::vector<std::int16_t>& plai
 }
 
 void paintPockets(const VolumeGrid& g, int k, const std::vector<GasPocketSpec>& pockets,
-                  std::int16_t* slice) {
+                  std::int16_t* slice, std::uint8_t* labels) {
     const double z = g.point(0, 0, k).z;
     for (const GasPocketSpec& pocket : pockets) {
         const double dz = z - pocket.center.z;
@@ -59,8 +60,12 @@ void paintPockets(const VolumeGrid& g, int k, const std::vector<GasPocketSpec>& 
                 const Vec3 p = g.point(i, j, k);
                 const double dx = p.x - pocket.center.x, dy = p.y - pocket.center.y;
                 std::int16_t& v = slice[j * g.nx + i];
-                if (dx * dx + dy * dy < r2 && v == BodyModel::kSoftTissue)
+                if (dx * dx + dy * dy < r2 && v == BodyModel::kSoftTissue) {
                     v = BodyModel::kAir;
+                    if (labels)
+                        labels[j * g.nx + i] =
+                            static_cast<std::uint8_t>(PhantomDistractor::SmallBowelGas);
+                }
             }
     }
 }
@@ -84,6 +89,37 @@ void fillPathTruth(const ColonAnatomy& a, const VolumeGrid& g, PhantomTruth& t) 
             t.segments.push_back({colonSegmentName(samples[i].segment), static_cast<int>(i), 0});
         t.segments.back().lastIndex = static_cast<int>(i);
     }
+}
+
+/// Runs of consecutive samples for which `in(i)` holds, as ranges with their lengths.
+template <class Fn> std::vector<PhantomPathRange> runsOf(const ColonAnatomy& a, Fn in) {
+    std::vector<PhantomPathRange> runs;
+    const int n = static_cast<int>(a.path.samples().size());
+    for (int i = 0; i < n; ++i) {
+        if (!in(i))
+            continue;
+        if (runs.empty() || runs.back().lastIndex != i - 1)
+            runs.push_back({i, i, 0});
+        runs.back().lastIndex = i;
+        runs.back().lengthMm = (runs.back().lastIndex - runs.back().firstIndex) * a.path.stepMm();
+    }
+    return runs;
+}
+
+void fillHardCaseTruth(const ColonAnatomy& a, PhantomTruth& t) {
+    const auto& samples = a.path.samples();
+    t.collapsedRanges = runsOf(a, [&](int i) { return a.lumenScale(i) < 0.01; });
+    t.submergedRanges = runsOf(a, [&](int i) {
+        if (a.levelPoolAtSample.empty() || a.levelPoolAtSample[std::size_t(i)] < 0 ||
+            a.lumenScale(i) < 0.999)
+            return false;
+        const PathSample& s = samples[std::size_t(i)];
+        const double level = a.levelPools[std::size_t(a.levelPoolAtSample[std::size_t(i)])].levelY;
+        return s.p.y - s.radiusMm > level;
+    });
+    for (const PathContact& c : a.contacts)
+        t.contactRanges.push_back(
+            {a.path.indexAt(c.firstBeginS), a.path.indexAt(c.firstEndS), c.lengthMm});
 }
 
 void fillTruth(const ColonAnatomy& a, const VolumeGrid& g, PhantomTruth& t) {
@@ -150,21 +186,34 @@ Phantom generatePhantom(const PhantomOptions& options, const Progress& progress)
     const VolumeGrid g{dims[0], dims[1], dims[2], Vec3(sp[0], sp[1], sp[2]),
                        Vec3(org[0], org[1], org[2])};
     progress("phantom: anatomy", 0.0);
-    const ColonAnatomy anatomy = buildColonAnatomy(options.seed);
+    const ColonAnatomy anatomy = buildColonAnatomy(options.seed, options.hard);
     Phantom phantom;
     phantom.ct = newVolume(g, VTK_SHORT);
     phantom.truth.trueLumen = newVolume(g, VTK_UNSIGNED_CHAR);
     auto* ct = static_cast<std::int16_t*>(phantom.ct->GetScalarPointer());
     auto* lumen = static_cast<std::uint8_t*>(phantom.truth.trueLumen->GetScalarPointer());
     std::memset(lumen, 0, g.voxelCount());
+    std::uint8_t* labels = nullptr;
+    if (options.hard.any()) {
+        phantom.truth.distractors = newVolume(g, VTK_UNSIGNED_CHAR);
+        labels = static_cast<std::uint8_t*>(phantom.truth.distractors->GetScalarPointer());
+        std::memset(labels, 0, g.voxelCount());
+    }
     TubeRasterizer tube(anatomy, g);
+    DistractorPainter distractors(anatomy, g);
     std::vector<std::int16_t> plainSlice;
     for (int k = 0; k < g.nz; ++k) {
         progress.check();
-        std::int16_t* slice = ct + k * g.sliceSize();
+        const std::size_t offset = k * g.sliceSize();
+        std::int16_t* slice = ct + offset;
+        std::uint8_t* sliceLabels = labels ? labels + offset : nullptr;
         paintBackground(g, k, plainSlice, slice);
-        paintPockets(g, k, anatomy.pockets, slice);
-        tube.paintSlice(k, slice, lumen + k * g.sliceSize());
+        if (labels)
+            distractors.paintBeforeColon(k, slice, sliceLabels);
+        paintPockets(g, k, anatomy.pockets, slice, sliceLabels);
+        tube.paintSlice(k, slice, lumen + offset);
+        if (labels)
+            distractors.paintAfterColon(k, slice, lumen + offset, sliceLabels);
         if (k % 16 == 0)
             progress("phantom: slices", static_cast<double>(k) / g.nz);
     }
@@ -178,6 +227,9 @@ Phantom generatePhantom(const PhantomOptions& options, const Progress& progress)
     fillTruth(anatomy, g, phantom.truth);
     phantom.truth.size = phantomSizeName(options.size);
     phantom.truth.seed = options.seed;
+    phantom.truth.hard = options.hard;
+    fillHardCaseTruth(anatomy, phantom.truth);
+    phantom.truth.stomachGasMl = distractors.stomachGasMl();
     progress("phantom: done", 1.0);
     return phantom;
 }

@@ -40,7 +40,7 @@ void TubeRasterizer::paintSlice(int k, std::int16_t* ct, std::uint8_t* lumen) {
     if (piecesBySlice_[k].empty())
         return;
     const float inf = std::numeric_limits<float>::infinity();
-    std::fill(nearest_.begin(), nearest_.end(), Nearest{inf, inf, 0.0f});
+    std::fill(nearest_.begin(), nearest_.end(), Nearest{inf, inf, 0.0f, inf});
     for (int p : piecesBySlice_[k])
         scanPiece(pieces_[p], k);
     for (int j = 0; j < grid_.ny; ++j) {
@@ -72,16 +72,22 @@ void TubeRasterizer::scanPiece(const Piece& piece, int k) {
           grid_.spacing.y, grid_.ny, j0, j1);
     const Vec3 ab = b.p - a.p;
     const double ab2 = std::max(ab.dot(ab), 1e-12);
+    // Two pieces this far apart along the path are two stretches (PathContacts::farAlong).
+    const double farAlongMm = 3.2 * (piece.reach - anatomy_.haloMm - 0.5);
     for (int j = j0; j <= j1; ++j) {
         for (int i = i0; i <= i1; ++i) {
             const Vec3 p = grid_.point(i, j, k);
             const double t = std::clamp((p - a.p).dot(ab) / ab2, 0.0, 1.0);
             const double rho = (p - (a.p + ab * t)).norm();
             const double key = rho - (a.radiusMm + (b.radiusMm - a.radiusMm) * t);
+            const auto s = static_cast<float>(a.s + (b.s - a.s) * t);
             Nearest& best = nearest_[j * grid_.nx + i];
+            const bool far = std::fabs(s - best.s) > farAlongMm;
             if (key < best.key)
-                best = {static_cast<float>(key), static_cast<float>(rho),
-                        static_cast<float>(a.s + (b.s - a.s) * t)};
+                best = {static_cast<float>(key), static_cast<float>(rho), s,
+                        far ? best.key : best.otherKey};
+            else if (far && key < best.otherKey)
+                best.otherKey = static_cast<float>(key);
         }
     }
 }
@@ -100,6 +106,15 @@ double TubeRasterizer::lumenRadius(const PathSample& c, double s, const Vec3& of
     return c.radiusMm * (1.0 - f.depthFraction * (1.0 - u * u) * modulation);
 }
 
+bool TubeRasterizer::inFluid(int sample, const Vec3& p, const Vec3& offset) const {
+    if (offset.y > anatomy_.fluidLevelAtSample[std::size_t(sample)])
+        return true;
+    if (anatomy_.levelPoolAtSample.empty())
+        return false;
+    const int pool = anatomy_.levelPoolAtSample[std::size_t(sample)];
+    return pool >= 0 && p.y > anatomy_.levelPools[std::size_t(pool)].levelY;
+}
+
 bool TubeRasterizer::inPolyp(const Vec3& p) const {
     for (const PolypSpec& polyp : anatomy_.polyps) {
         const double r = 0.5 * polyp.diameterMm;
@@ -116,19 +131,21 @@ void TubeRasterizer::classify(int index, const Vec3& p, std::int16_t& ct,
     const int i = anatomy_.path.indexAt(n.s);
     const PathSample& c = anatomy_.path.samples()[i];
     const Vec3 offset = p - c.p;
-    const double radius = n.rho - n.key;
-    if (n.key < 0 && n.rho < lumenRadius(c, n.s, offset)) {
+    const double scale = anatomy_.lumenScale(i);
+    const double radius = (n.rho - n.key) * scale;
+    // Two loops pressed together: a septum thinner than a voxel along their bisector.
+    const bool septum = n.key < 0 && n.otherKey - n.key < kLoopSeptumMm;
+    if (n.key < 0 && !septum && n.rho < lumenRadius(c, n.s, offset) * scale) {
         if (inPolyp(p)) {
             ct = BodyModel::kSoftTissue;
             return;
         }
         lumen = 1;
-        const bool fluid = offset.y > anatomy_.fluidLevelAtSample[i];
-        ct = fluid ? BodyModel::kTaggedFluid : BodyModel::kAir;
+        ct = inFluid(i, p, offset) ? BodyModel::kTaggedFluid : BodyModel::kAir;
     } else if (n.rho < radius + anatomy_.wallMm) {
         ct = BodyModel::kSoftTissue;
-    } else if (ct == BodyModel::kSoftTissue) {
-        ct = BodyModel::kFat;
+    } else if (ct == BodyModel::kSoftTissue && n.rho < radius + outerMm_) {
+        ct = BodyModel::kFat; // pericolic fat, as thick around a collapsed stretch as elsewhere
     }
 }
 

@@ -27,14 +27,18 @@ private:
         double zMin = 0, zMax = 0, reach = 0;
     };
     struct Nearest {
-        float key; ///< distance to the axis minus radius (mm)
-        float rho; ///< distance to the axis (mm)
-        float s;   ///< arc length of the closest axis point
+        float key;      ///< distance to the axis minus radius (mm)
+        float rho;      ///< distance to the axis (mm)
+        float s;        ///< arc length of the closest axis point
+        float otherKey; ///< key of the nearest piece far along the path from this one
     };
     void scanPiece(const Piece& piece, int k);
     void classify(int index, const Vec3& p, std::int16_t& ct, std::uint8_t& lumen) const;
     double lumenRadius(const PathSample& c, double s, const Vec3& offset) const;
     bool inPolyp(const Vec3& p) const;
+    /// Tagged fluid at p: under the sample's relative pool level, or under a horizontal
+    /// level pool's level.
+    bool inFluid(int sample, const Vec3& p, const Vec3& offset) const;
 
     const ColonAnatomy& anatomy_;
     VolumeGrid grid_;

@@ -3,9 +3,12 @@
 #include "wvc/core/Error.h"
 #include "wvc/rendering/NavigationMarkColors.h"
 
+#include "RegionSurfaces.h"
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellPicker.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -52,6 +55,36 @@ OverviewScene::~OverviewScene() = default;
 
 vtkRenderer* OverviewScene::renderer() const {
     return renderer_;
+}
+
+void OverviewScene::setCorrectionOverlaysVisible(bool visible) {
+    if (visible && !correctionActorsBuilt_) {
+        correctionActorsBuilt_ = true;
+        dropped_ = RegionSurfaces::dropped(study_);
+        bridges_ = RegionSurfaces::bridges(study_);
+        for (vtkActor* actor : {dropped_.Get(), bridges_.Get()})
+            if (actor)
+                renderer_->AddActor(actor);
+    }
+    for (vtkActor* actor : {dropped_.Get(), bridges_.Get()})
+        if (actor)
+            actor->SetVisibility(visible);
+}
+
+bool OverviewScene::pick(double x, double y, int width, int height, glm::dvec3& worldMm) const {
+    if (width <= 0 || height <= 0)
+        return false;
+    vtkNew<vtkCellPicker> picker;
+    picker->SetTolerance(0.002);
+    // Display coordinates: the viewport's own, y up.
+    const int* size = renderer_->GetSize();
+    const double sx = size[0] > 0 ? double(size[0]) / width : 1.0;
+    const double sy = size[1] > 0 ? double(size[1]) / height : 1.0;
+    if (!picker->Pick(x * sx, (height - y) * sy, 0.0, renderer_))
+        return false;
+    const double* p = picker->GetPickPosition();
+    worldMm = {p[0], p[1], p[2]};
+    return true;
 }
 
 void OverviewScene::buildSurface() {

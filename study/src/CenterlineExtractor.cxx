@@ -7,6 +7,9 @@
 
 #include "CenterlineGeometry.h"
 #include "CenterlineGraph.h"
+#include "JoinRouter.h"
+#include "PathReach.h"
+#include "PieceRouter.h"
 
 #include "wvc/core/Error.h"
 
@@ -18,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 
 namespace wvc {
 namespace {
@@ -27,8 +31,11 @@ constexpr long long kMaxSearchNodes = 750'000;    ///< lumen nodes the path sear
 constexpr long long kMaxSearchCells = 24'000'000; ///< grid cells the search graph may index
 constexpr double kMinPieceFraction = 0.002;       ///< of the largest piece, else ignored
 constexpr int kMinPieceNodes = 8;
-constexpr size_t kMaxPieces = 32;     ///< a colon is never in more pieces; the rest is noise
-constexpr double kRectumTieMm = 15.0; ///< ends this close in height are a tie
+constexpr size_t kMaxPieces = 32;        ///< a colon is never in more pieces; the rest is noise
+constexpr double kRectumTieMm = 15.0;    ///< ends this close in height are a tie
+constexpr double kHintReachMm = 60.0;    ///< a piece end this close to the rectum hint is it
+constexpr double kEndDirectionMm = 20.0; ///< a piece's end direction over this length
+constexpr size_t kJoinCandidates = 3;    ///< nearest free ends whose joins are compared
 
 using Line = std::vector<CenterlineVec>;
 
@@ -57,10 +64,28 @@ struct PieceEnd {
     bool atBack = false;
 };
 
-/// The rectum end among every piece end: the most inferior, near ties broken towards the
-/// posterior midline.
+/// The rectum end among every piece end: the one nearest the hint (where a catheter opens)
+/// when it is within kHintReachMm, else the most inferior, near ties broken towards the
+/// posterior midline. Says which in `note`.
 PieceEnd rectumEnd(const std::vector<Line>& pieces, const std::array<double, 9>& axes,
-                   const CenterlineVec& volumeCentre) {
+                   const CenterlineVec& volumeCentre, const CenterlineVec* hint,
+                   const std::string& hintReason, std::string& note) {
+    if (hint) {
+        double nearest = kHintReachMm;
+        PieceEnd best{pieces.size(), false};
+        for (size_t p = 0; p < pieces.size(); ++p)
+            for (bool back : {false, true}) {
+                const double d = CenterlineGeometry::distance(*hint, back ? pieces[p].back()
+                                                                          : pieces[p].front());
+                if (d < nearest)
+                    nearest = d, best = {p, back};
+            }
+        if (best.piece < pieces.size()) {
+            note = "rectum end: " + hintReason;
+            return best;
+        }
+    }
+    note = "rectum end: the most inferior end of the colon, near ties to the posterior midline";
     std::vector<std::pair<PieceEnd, CenterlineVec>> ends;
     for (size_t p = 0; p < pieces.size(); ++p) {
         ends.push_back({{p, false}, toLps(pieces[p].front(), axes)});
@@ -84,45 +109,90 @@ PieceEnd rectumEnd(const std::vector<Line>& pieces, const std::array<double, 9>&
     return best;
 }
 
-/// Chains the pieces from the rectum end, each time to the nearest free end.
-Line chainPieces(std::vector<Line> pieces, PieceEnd start, std::vector<double>& gapsMm) {
+/// The direction a line leaves by at its back (atBack) or enters by at its front, from
+/// the point about kEndDirectionMm along it.
+CenterlineVec direction(const Line& line, bool atBack) {
+    const CenterlineVec& end = atBack ? line.back() : line.front();
+    CenterlineVec d{};
+    for (size_t n = 1; n < line.size(); ++n) {
+        const CenterlineVec& p = atBack ? line[line.size() - 1 - n] : line[n];
+        if (CenterlineGeometry::distance(p, end) >= kEndDirectionMm || n + 1 == line.size()) {
+            for (int k = 0; k < 3; ++k)
+                d[size_t(k)] =
+                    atBack ? end[size_t(k)] - p[size_t(k)] : p[size_t(k)] - end[size_t(k)];
+            break;
+        }
+    }
+    return d;
+}
+
+/// The free piece ends nearest the chain's end (straight-line distance), nearest first.
+std::vector<PieceEnd> nearestEnds(const std::vector<Line>& pieces, const std::vector<bool>& used,
+                                  const CenterlineVec& from, size_t count) {
+    std::vector<std::pair<double, PieceEnd>> ends;
+    for (size_t p = 0; p < pieces.size(); ++p)
+        for (bool back : {false, true})
+            if (!used[p])
+                ends.push_back({CenterlineGeometry::distance(from, back ? pieces[p].back()
+                                                                        : pieces[p].front()),
+                                {p, back}});
+    std::sort(ends.begin(), ends.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<PieceEnd> out;
+    for (size_t e = 0; e < ends.size() && e < count; ++e)
+        out.push_back(ends[e].second);
+    return out;
+}
+
+/// Chains the pieces from the rectum end. Each time the few nearest free ends are tried
+/// and the cheapest join wins (through tagged fluid or collapsed lumen rather than fat;
+/// the nearest end when there is no router, joined straight).
+Line chainPieces(std::vector<Line> pieces, PieceEnd start, const JoinRouter* router,
+                 std::vector<LumenJoin>& joins) {
     if (start.atBack)
         std::reverse(pieces[start.piece].begin(), pieces[start.piece].end());
     Line chain = pieces[start.piece];
     std::vector<bool> used(pieces.size(), false);
     used[start.piece] = true;
     for (size_t joined = 1; joined < pieces.size(); ++joined) {
-        double nearest = std::numeric_limits<double>::infinity();
-        PieceEnd next{};
-        for (size_t p = 0; p < pieces.size(); ++p) {
-            if (used[p])
-                continue;
-            for (bool back : {false, true}) {
-                const double d = CenterlineGeometry::distance(
-                    chain.back(), back ? pieces[p].back() : pieces[p].front());
-                if (d < nearest) {
-                    nearest = d;
-                    next = {p, back};
-                }
+        const std::vector<PieceEnd> candidates =
+            nearestEnds(pieces, used, chain.back(), router ? kJoinCandidates : 1);
+        LumenJoin best;
+        PieceEnd next = candidates.front();
+        for (const PieceEnd& end : candidates) {
+            const Line& piece = pieces[end.piece];
+            Line entered = piece;
+            if (end.atBack)
+                std::reverse(entered.begin(), entered.end());
+            LumenJoin join = router ? router->route(chain.back(), direction(chain, true),
+                                                    entered.front(), direction(entered, false))
+                                    : JoinRouter::straight(chain.back(), entered.front());
+            if (best.path.empty() || join.cost < best.cost) {
+                best = std::move(join);
+                next = end;
             }
         }
         Line& piece = pieces[next.piece];
         if (next.atBack)
             std::reverse(piece.begin(), piece.end());
+        chain.insert(chain.end(), best.path.begin() + 1, best.path.end() - 1);
         chain.insert(chain.end(), piece.begin(), piece.end());
         used[next.piece] = true;
-        gapsMm.push_back(nearest);
+        joins.push_back(std::move(best));
     }
     return chain;
 }
 
 /// The centred path of one piece, in mm, both ends trimmed to their last touching ball.
 Line piecePath(const CenterlineGraph& graph, const CenterlineGeometry& geometry,
-               const std::vector<int>& nodes, const Progress& progress) {
-    const int first = graph.farthestEnd(nodes.front(), progress);
-    const int second = graph.farthestEnd(first, progress);
+               const std::vector<int>& nodes, double cellMm, const Progress& progress,
+               const std::vector<int>& waypoints) {
+    std::vector<int> here;
+    for (int w : waypoints)
+        if (std::find(nodes.begin(), nodes.end(), w) != nodes.end())
+            here.push_back(w);
     Line line;
-    for (int node : graph.minimalPath(first, second, progress))
+    for (int node : PieceRouter::route(graph, nodes, cellMm, progress, here))
         line.push_back(geometry.toMm(graph.fullIndex(node)));
     geometry.trimStart(line);
     std::reverse(line.begin(), line.end());
@@ -142,8 +212,8 @@ bool isBlob(const Line& path, const CenterlineGeometry& geometry) {
 /// The centred path of every piece large enough to matter (the largest always, the others
 /// when they are tube-like); notes the ignored ones.
 std::vector<Line> piecePaths(const CenterlineGraph& graph, const CenterlineGeometry& geometry,
-                             int factor, const Progress& progress,
-                             std::vector<std::string>& notes) {
+                             int factor, double cellMm, const Progress& progress,
+                             const std::vector<int>& waypoints, std::vector<std::string>& notes) {
     const std::vector<std::vector<int>> components = graph.components(progress);
     progress("centerline", 0.2);
     std::vector<Line> pieces;
@@ -156,8 +226,11 @@ std::vector<Line> piecePaths(const CenterlineGraph& graph, const CenterlineGeome
             ignoredNodes += nodes.size();
             continue;
         }
-        Line path = piecePath(graph, geometry, nodes, progress);
-        if (!pieces.empty() && isBlob(path, geometry)) {
+        Line path = piecePath(graph, geometry, nodes, cellMm, progress, waypoints);
+        const bool visited = std::any_of(waypoints.begin(), waypoints.end(), [&](int w) {
+            return std::find(nodes.begin(), nodes.end(), w) != nodes.end();
+        });
+        if (!pieces.empty() && !visited && isBlob(path, geometry)) {
             ++blobs;
         } else {
             pieces.push_back(std::move(path));
@@ -174,14 +247,53 @@ std::vector<Line> piecePaths(const CenterlineGraph& graph, const CenterlineGeome
     return pieces;
 }
 
-std::string formatGaps(const std::vector<double>& gaps) {
-    std::string text;
-    for (size_t g = 0; g < gaps.size(); ++g) {
-        char buffer[32];
-        std::snprintf(buffer, sizeof buffer, "%s%.1f", g ? ", " : "", gaps[g]);
-        text += buffer;
+/// The graph nodes of the waypoints (mm, grid world); notes those outside the lumen.
+std::vector<int> waypointNodes(const CenterlineGraph& graph, vtkImageData* lumen,
+                               const std::vector<std::array<double, 3>>& waypointsMm,
+                               std::vector<std::string>& notes) {
+    const double* origin = lumen->GetOrigin();
+    const double* spacing = lumen->GetSpacing();
+    const int* extent = lumen->GetExtent();
+    std::vector<int> nodes;
+    for (size_t w = 0; w < waypointsMm.size(); ++w) {
+        std::array<double, 3> local{};
+        for (int a = 0; a < 3; ++a)
+            local[size_t(a)] = waypointsMm[w][size_t(a)] - origin[a] - extent[2 * a] * spacing[a];
+        // A click lands near the wall at times: the nearest node within two cells of it.
+        int node = graph.nodeAt(local);
+        const double cell = graph.cellMm();
+        for (int r = 1; r <= 2 && node < 0; ++r)
+            for (int d = 0; d < 27 && node < 0; ++d) {
+                std::array<double, 3> near = local;
+                near[0] += r * cell * (d % 3 - 1);
+                near[1] += r * cell * (d / 3 % 3 - 1);
+                near[2] += r * cell * (d / 9 - 1);
+                node = graph.nodeAt(near);
+            }
+        if (node < 0) {
+            notes.push_back("waypoint " + std::to_string(w + 1) +
+                            " is not in the lumen: the path does not pass through it");
+            continue;
+        }
+        nodes.push_back(node);
     }
-    return text + " mm";
+    if (!nodes.empty())
+        notes.push_back("the path passes through " + std::to_string(nodes.size()) +
+                        " waypoint(s) set by the reader");
+    return nodes;
+}
+
+CenterlineJoin publicJoin(const LumenJoin& join, const CenterlineGeometry& geometry) {
+    CenterlineJoin out;
+    out.lengthMm = join.lengthMm;
+    out.fluidMm = join.fluidMm;
+    out.tissueMm = join.tissueMm;
+    out.fatMm = join.fatMm;
+    out.gasMm = join.gasMm;
+    out.summary = join.summary();
+    for (const CenterlineVec& p : join.path)
+        out.ijk.push_back(geometry.toIndex(p));
+    return out;
 }
 
 /// Smooths, re-centres and resamples the chained path; fills the result's points.
@@ -247,22 +359,61 @@ CenterlineResult CenterlineExtractor::extract(vtkImageData* lumen,
     }
     const CenterlineGeometry geometry(mask, distanceMm.data(), dims, spacing);
     CenterlineResult result;
-    const std::vector<Line> pieces = piecePaths(graph, geometry, factor, progress, result.notes);
+    const double cellMm = factor * std::min({spacing[0], spacing[1], spacing[2]});
+    const std::vector<int> waypoints =
+        waypointNodes(graph, lumen, options.waypointsMm, result.notes);
+    const std::vector<Line> pieces =
+        piecePaths(graph, geometry, factor, cellMm, progress, waypoints, result.notes);
     if (pieces.empty())
         throw NoColonError("colon lumen too fragmented for a centerline: no piece has " +
                            std::to_string(kMinPieceNodes * factor * factor * factor) + " voxels");
     const CenterlineVec centre =
         geometry.toMm({0.5 * (dims[0] - 1), 0.5 * (dims[1] - 1), 0.5 * (dims[2] - 1)});
-    std::vector<double> gaps;
-    const Line chain = chainPieces(pieces, rectumEnd(pieces, axesLps, centre), gaps);
+    std::unique_ptr<JoinRouter> router;
+    if (options.ct && options.ct->GetScalarType() == VTK_SHORT &&
+        options.ct->GetNumberOfPoints() == vtkIdType(count))
+        router = std::make_unique<JoinRouter>(
+            static_cast<const std::int16_t*>(options.ct->GetScalarPointer()), mask, dims, spacing);
+    CenterlineVec hint{};
+    const bool hasHint = options.rectumHint[0] >= 0;
+    if (hasHint)
+        hint = geometry.toMm({double(options.rectumHint[0]), double(options.rectumHint[1]),
+                              double(options.rectumHint[2])});
+    std::string endNote;
+    std::vector<LumenJoin> joins;
+    const Line chain = chainPieces(pieces,
+                                   rectumEnd(pieces, axesLps, centre, hasHint ? &hint : nullptr,
+                                             options.rectumHintReason, endNote),
+                                   router.get(), joins);
+    result.notes.push_back(endNote + "; cecum end: the other end of the route");
     result.segments = int(pieces.size());
-    if (!gaps.empty())
+    if (!joins.empty()) {
+        std::string gaps;
+        for (size_t j = 0; j < joins.size(); ++j) {
+            char buffer[32];
+            std::snprintf(
+                buffer, sizeof buffer, "%s%.1f", j ? ", " : "",
+                CenterlineGeometry::distance(joins[j].path.front(), joins[j].path.back()));
+            gaps += buffer;
+        }
         result.notes.push_back("joined " + std::to_string(pieces.size()) +
-                               " segments across gaps of " + formatGaps(gaps));
+                               " segments across gaps of " + gaps + " mm");
+    }
+    for (size_t j = 0; j < joins.size(); ++j) {
+        result.joins.push_back(publicJoin(joins[j], geometry));
+        result.notes.push_back("joined segment " + std::to_string(j + 1) + " to " +
+                               std::to_string(j + 2) + " over " + joins[j].summary());
+    }
     const double coarseMm = factor * std::min({spacing[0], spacing[1], spacing[2]});
     finishPath(chain, geometry, lumen, coarseMm, options.stepMm, result);
     if (result.points.size() < 2)
         throw NoColonError("colon lumen too small for a centerline (one inscribed ball)");
+    std::vector<CenterlineVec> cameras;
+    for (const CenterlinePoint& p : result.points)
+        cameras.push_back(
+            geometry.toMm({p.ijk[0] - lumen->GetExtent()[0], p.ijk[1] - lumen->GetExtent()[2],
+                           p.ijk[2] - lumen->GetExtent()[4]}));
+    result.lumenCoverage = PathReach::fraction(graph, cameras, PieceRouter::kReachSlackMm);
     progress.check();
     progress("centerline", 1.0);
     return result;

@@ -29,7 +29,7 @@ void forCellVoxels(const std::array<int, 3>& full, int factor, int ci, int cj, i
 CenterlineGraph::CenterlineGraph(const uint8_t* mask, const float* distanceMm,
                                  const std::array<int, 3>& dims,
                                  const std::array<double, 3>& spacing, int factor)
-    : factor_(factor), fullDims_(dims) {
+    : factor_(factor), fullDims_(dims), spacing_(spacing) {
     for (int a = 0; a < 3; ++a)
         dims_[a] = (dims[a] + factor - 1) / factor;
     nodeOfCell_.assign(size_t(dims_[0]) * dims_[1] * dims_[2], -1);
@@ -69,33 +69,6 @@ CenterlineGraph::CenterlineGraph(const uint8_t* mask, const float* distanceMm,
             }
 }
 
-std::array<int, 3> CenterlineGraph::cellCoords(int cell) const {
-    const int i = cell % dims_[0];
-    const int rest = cell / dims_[0];
-    return {i, rest % dims_[1], rest / dims_[1]};
-}
-
-template <class Fn> void CenterlineGraph::forNeighbours(int node, Fn fn) const {
-    const int cell = cellOfNode_[size_t(node)];
-    const std::array<int, 3> c = cellCoords(cell);
-    const bool interior = c[0] > 0 && c[1] > 0 && c[2] > 0 && c[0] + 1 < dims_[0] &&
-                          c[1] + 1 < dims_[1] && c[2] + 1 < dims_[2];
-    for (int n = 0; n < 26; ++n) {
-        if (!interior) {
-            bool inside = true;
-            for (int a = 0; a < 3; ++a) {
-                const int x = c[a] + step_[n][a];
-                inside = inside && x >= 0 && x < dims_[a];
-            }
-            if (!inside)
-                continue;
-        }
-        const int32_t other = nodeOfCell_[size_t(cell + offset_[n])];
-        if (other >= 0)
-            fn(int(other), length_[n]);
-    }
-}
-
 std::vector<std::vector<int>> CenterlineGraph::components(const Progress& progress) const {
     std::vector<char> seen(cellOfNode_.size(), 0);
     std::vector<std::vector<int>> pieces;
@@ -123,13 +96,20 @@ std::vector<std::vector<int>> CenterlineGraph::components(const Progress& progre
 
 void CenterlineGraph::search(int source, int target, const std::vector<float>& weight,
                              std::vector<double>& cost, std::vector<int32_t>& previous,
-                             const Progress& progress) const {
+                             const Progress& progress, const std::vector<int>* step,
+                             const std::vector<int>& sources) const {
     cost.assign(cellOfNode_.size(), std::numeric_limits<double>::infinity());
     previous.assign(cellOfNode_.size(), -1);
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    cost[size_t(source)] = 0;
-    open.push({0.0, source});
+    if (sources.empty()) {
+        cost[size_t(source)] = 0;
+        open.push({0.0, source});
+    }
+    for (int s : sources) {
+        cost[size_t(s)] = 0;
+        open.push({0.0, s});
+    }
     size_t pops = 0;
     while (!open.empty()) {
         const auto [c, node] = open.top();
@@ -141,7 +121,13 @@ void CenterlineGraph::search(int source, int target, const std::vector<float>& w
         if (++pops % kPollEvery == 0)
             progress.check();
         const double here = weight[size_t(node)];
+        const int at = step ? (*step)[size_t(node)] : 0;
         forNeighbours(node, [&](int other, double length) {
+            if (step) {
+                const int to = (*step)[size_t(other)];
+                if (to < 0 || std::abs(to - at) > 1)
+                    return;
+            }
             const double next = c + length * 0.5 * (here + weight[size_t(other)]);
             if (next < cost[size_t(other)]) {
                 cost[size_t(other)] = next;
@@ -183,6 +169,80 @@ std::vector<int> CenterlineGraph::minimalPath(int source, int target,
     }
     std::reverse(path.begin(), path.end());
     return path;
+}
+
+std::vector<int> CenterlineGraph::minimalPathAlong(int source, int target,
+                                                   const std::vector<int>& step,
+                                                   const Progress& progress) const {
+    std::vector<double> cost;
+    std::vector<int32_t> previous;
+    search(source, target, centreWeight_, cost, previous, progress, &step);
+    std::vector<int> path;
+    if (!std::isfinite(cost[size_t(target)]))
+        return path;
+    for (int node = target; node >= 0; node = previous[size_t(node)]) {
+        path.push_back(node);
+        if (node == source)
+            break;
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+}
+
+std::vector<double> CenterlineGraph::reachWithin(const std::vector<int>& sources,
+                                                 const std::vector<int>& step,
+                                                 const Progress& progress) const {
+    std::vector<double> cost;
+    std::vector<int32_t> previous;
+    search(-1, -1, reachWeight_, cost, previous, progress, &step, sources);
+    return cost;
+}
+
+int CenterlineGraph::nodeAt(const std::array<double, 3>& mm) const {
+    int c[3];
+    for (int a = 0; a < 3; ++a) {
+        const int voxel = int(std::lround(mm[size_t(a)] / spacing_[size_t(a)]));
+        if (voxel < 0 || voxel >= fullDims_[size_t(a)])
+            return -1;
+        c[a] = voxel / factor_;
+    }
+    return nodeOfCell_[size_t(c[0]) + size_t(dims_[0]) * (size_t(c[1]) + size_t(dims_[1]) * c[2])];
+}
+
+long long CenterlineGraph::coveredBy(const std::vector<int>& path, const std::vector<int>& nodes,
+                                     double slackMm, const Progress& progress) const {
+    // Multi-source Dijkstra over mm, each path node starting at minus its reach; a node is
+    // covered when its cost stays at or below zero.
+    std::vector<double> cost(cellOfNode_.size(), std::numeric_limits<double>::infinity());
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    for (int p : path) {
+        const double start = -(wallDistance_[size_t(p)] + slackMm);
+        if (start < cost[size_t(p)]) {
+            cost[size_t(p)] = start;
+            open.push({start, p});
+        }
+    }
+    size_t pops = 0;
+    while (!open.empty()) {
+        const auto [c, node] = open.top();
+        open.pop();
+        if (c > cost[size_t(node)])
+            continue;
+        if (++pops % kPollEvery == 0)
+            progress.check();
+        forNeighbours(node, [&](int other, double length) {
+            const double next = c + length;
+            if (next <= 0 && next < cost[size_t(other)]) {
+                cost[size_t(other)] = next;
+                open.push({next, other});
+            }
+        });
+    }
+    long long covered = 0;
+    for (int v : nodes)
+        covered += cost[size_t(v)] <= 0;
+    return covered;
 }
 
 std::array<double, 3> CenterlineGraph::fullIndex(int node) const {

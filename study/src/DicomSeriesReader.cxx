@@ -1,5 +1,7 @@
 #include "DicomSeriesReader.h"
 
+#include "SliceConsistency.h"
+
 #include "SliceStackResampler.h"
 #include "VolumeChecks.h"
 
@@ -143,6 +145,7 @@ LoadedVolume DicomSeriesReader::read(const Progress& progress) {
         SeriesGeometry early(stack); // refuses missing or duplicate slices before decoding
     readPixels(reader, progress);
     stack.hu = sortedHounsfieldSlices(reader->GetOutput());
+    noteOddSlices(stack);
     LoadedVolume volume = toRectilinearVolume(stack, progress);
     progress("load", 1.0);
     return volume;
@@ -296,6 +299,26 @@ void DicomSeriesReader::readPixels(vtkDICOMReader* reader, const Progress& progr
         image->GetNumberOfPoints() <= 0)
         throw InputError(name_ + " holds no image data");
     checkEnoughSlices({dims[0], dims[1], dims[2]}, name_);
+}
+
+void DicomSeriesReader::noteOddSlices(const SliceStack& stack) {
+    for (const SliceConsistency::Outlier& odd : SliceConsistency::outliers(stack.hu)) {
+        char text[300];
+        std::snprintf(
+            text, sizeof text,
+            "slice %d of %zu (at %.1f mm along the series) does not look like its "
+            "neighbours (correlation %.2f, theirs with each other %.2f): its pixel "
+            "data may be corrupt; check it before reading",
+            odd.slice + 1, stack.positions.size(),
+            stack.positions.empty()
+                ? 0.0
+                : std::sqrt(
+                      std::pow(stack.positions[size_t(odd.slice)][0] - stack.positions[0][0], 2) +
+                      std::pow(stack.positions[size_t(odd.slice)][1] - stack.positions[0][1], 2) +
+                      std::pow(stack.positions[size_t(odd.slice)][2] - stack.positions[0][2], 2)),
+            odd.withNeighbours, odd.acrossIt);
+        notes_.push_back(text);
+    }
 }
 
 void DicomSeriesReader::judgeDecoderOutput(const std::string& printed) {

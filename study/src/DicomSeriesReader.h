@@ -46,6 +46,8 @@ private:
     SliceStack describeSlices(vtkDICOMReader* reader);
     void sortAlongNormal(SliceStack& stack);
     vtkSmartPointer<vtkImageData> sortedHounsfieldSlices(vtkImageData* image);
+    /// Notes each slice that does not look like its neighbours (SliceConsistency).
+    void noteOddSlices(const SliceStack& stack);
     LoadedVolume toRectilinearVolume(SliceStack& stack, const Progress& progress);
     void failOnErrors(vtkDICOMReader* reader, const std::string& doing);
 

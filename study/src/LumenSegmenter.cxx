@@ -3,8 +3,12 @@
 
 #include "wvc/study/LumenSegmenter.h"
 
+#include "CatheterChannel.h"
+#include "FluidLevels.h"
+#include "GasRegionClassifier.h"
 #include "LumenComponents.h"
 #include "LumenVolumeOps.h"
+#include "RegionMap.h"
 
 #include "wvc/core/Error.h"
 
@@ -14,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -24,6 +29,23 @@ namespace {
 // Bits of the per-voxel flag volume.
 constexpr std::uint8_t kGas = 1, kOutside = 2, kLumen = 4, kFluid = 8, kNearLumen = 16,
                        kNearFluid = 32, kScratch = 64;
+
+/// The region table's name of a gas region's kind ("" for those not listed).
+std::string gasRegionName(GasRegionKind kind) {
+    switch (kind) {
+    case GasRegionKind::Colon:
+        return "colon gas";
+    case GasRegionKind::Lung:
+        return "lung";
+    case GasRegionKind::Stomach:
+        return "stomach";
+    case GasRegionKind::Minor:
+        return "small gas region";
+    case GasRegionKind::Small:
+        break;
+    }
+    return "";
+}
 
 std::string formatMl(double ml) {
     std::ostringstream s;
@@ -41,11 +63,13 @@ public:
 
 private:
     void markOutside();
+    void keepLargestBody();
+    void removeCatheter();
     void selectGas();
-    std::vector<char> classifyGas(const LumenComponents& comps);
-    std::vector<int> darkestQuartile(const LumenComponents& comps, const std::vector<char>& want);
     void growBoundary();
     void cleanse();
+    void findDown();
+    FluidLevels::Down supineDown() const;
     void fillHoles();
     vtkSmartPointer<vtkImageData> makeMask();
     void step(double fraction) const {
@@ -62,11 +86,15 @@ private:
     int siAxis_ = 2;
     std::array<int, 3> keptLo_{}, keptHi_{}; ///< bounding box of the kept gas
     int superiorFace_ = 5;                   ///< face index (LumenComponents::Component::touches)
+    std::array<double, 9> axesLps_{};
+    std::array<int, 3> bodyLo_{}, bodyHi_{}; ///< bounding box of the body
+    FluidLevels::Down down_;
     double spacing_[3] = {1, 1, 1};
     double voxelMm3_ = 1.0;
     std::vector<std::int16_t> smooth_;
     std::vector<std::uint8_t> flags_;
     LumenStats stats_;
+    std::unique_ptr<RegionMap> regions_;
 };
 
 vtkSmartPointer<vtkImageData> asShortImage(vtkImageData* ct) {
@@ -90,7 +118,7 @@ vtkSmartPointer<vtkImageData> asShortImage(vtkImageData* ct) {
 
 Segmentation::Segmentation(vtkImageData* ct, const std::array<double, 9>& axesLps,
                            const LumenSegmenter::Options& o, const Progress& p)
-    : ct_(asShortImage(ct)), o_(o), progress_(p) {
+    : ct_(asShortImage(ct)), o_(o), progress_(p), axesLps_(axesLps) {
     int dims[3];
     ct_->GetDimensions(dims);
     g_ = {dims[0], dims[1], dims[2]};
@@ -102,6 +130,13 @@ Segmentation::Segmentation(vtkImageData* ct, const std::array<double, 9>& axesLp
         if (std::abs(axesLps[3 * a + 2]) > std::abs(axesLps[3 * siAxis_ + 2]))
             siAxis_ = a;
     superiorFace_ = 2 * siAxis_ + (axesLps[3 * siAxis_ + 2] >= 0 ? 1 : 0);
+    const double* origin = ct_->GetOrigin();
+    const int* extent = ct_->GetExtent();
+    std::array<double, 3> originMm{};
+    for (int a = 0; a < 3; ++a)
+        originMm[size_t(a)] = origin[a] + extent[2 * a] * spacing_[a];
+    regions_ = std::make_unique<RegionMap>(
+        g_, originMm, std::array<double, 3>{spacing_[0], spacing_[1], spacing_[2]});
 }
 
 LumenSegmentation Segmentation::run() {
@@ -113,6 +148,7 @@ LumenSegmentation Segmentation::run() {
     markOutside();
     step(0.3);
     selectGas();
+    removeCatheter();
     step(0.5);
     growBoundary();
     step(0.6);
@@ -121,7 +157,7 @@ LumenSegmentation Segmentation::run() {
     fillHoles();
     step(0.95);
     vtkSmartPointer<vtkImageData> mask = makeMask();
-    LumenSegmentation result{mask, stats_};
+    LumenSegmentation result{mask, stats_, regions_->paint(ct_), regions_->regions()};
     step(1.0);
     return result;
 }
@@ -143,6 +179,7 @@ void Segmentation::markOutside() {
                                   : (t[0] || t[1] || t[2] || t[3]);
     }
     low.paint(flags_, outside, kOutside);
+    keepLargestBody();
     const auto gas = std::int16_t(std::clamp(o_.gasHu, -32768.0, 32767.0));
     LumenVolumeOps::parallelFor(g_.nz, threads_, [&](int k0, int k1) {
         for (std::size_t v = g_.index(0, 0, k0); v < g_.index(0, 0, k1); ++v) {
@@ -154,78 +191,44 @@ void Segmentation::markOutside() {
     });
 }
 
-std::vector<int> Segmentation::darkestQuartile(const LumenComponents& comps,
-                                               const std::vector<char>& want) {
-    // Histogram of smoothed HU in 5 HU bins from -1100 to the gas threshold, wanted regions only.
-    constexpr int kLow = -1100, kBin = 5;
-    const int bins = std::max(1, int(o_.gasHu - kLow) / kBin + 1);
-    const auto& cs = comps.components();
-    std::vector<int> slot(cs.size(), -1);
-    int big = 0;
-    for (std::size_t c = 0; c < cs.size(); ++c)
-        if (want[c])
-            slot[c] = big++;
-    std::vector<long long> hist(std::size_t(big) * bins, 0);
-    for (std::size_t r = 0; r < comps.runs().size(); ++r) {
-        const int s = slot[comps.componentOfRun(r)];
-        if (s < 0)
-            continue;
-        const auto& run = comps.runs()[r];
-        const std::int16_t* row = &smooth_[g_.index(0, run.j, run.k)];
-        for (int i = run.i0; i < run.i1; ++i)
-            ++hist[std::size_t(s) * bins + std::clamp((row[i] - kLow) / kBin, 0, bins - 1)];
+void Segmentation::keepLargestBody() {
+    // The body is the largest connected region not of outside air: the table, its air
+    // channels and whatever else lies beside the patient are outside too.
+    for (auto& f : flags_)
+        f = (f & kOutside) ? f : std::uint8_t(f | kScratch);
+    LumenComponents regions(flags_, g_, kScratch, true, true, threads_);
+    const auto& cs = regions.components();
+    std::size_t body = 0;
+    for (std::size_t c = 1; c < cs.size(); ++c)
+        if (cs[c].voxels > cs[body].voxels)
+            body = c;
+    std::vector<char> beside(cs.size(), 1);
+    if (!cs.empty()) {
+        beside[body] = 0;
+        bodyLo_ = cs[body].lo;
+        bodyHi_ = cs[body].hi;
     }
-    std::vector<int> p25(cs.size(), kLow);
-    for (std::size_t c = 0; c < cs.size(); ++c) {
-        if (slot[c] < 0)
-            continue;
-        long long seen = 0;
-        int b = 0;
-        for (; b < bins && seen * 4 < cs[c].voxels; ++b)
-            seen += hist[std::size_t(slot[c]) * bins + b];
-        p25[c] = kLow + std::max(0, b - 1) * kBin;
-    }
-    return p25;
+    stats_.outsideObjects = int(cs.size()) - (cs.empty() ? 0 : 1);
+    regions.paint(flags_, beside, kOutside);
+    for (auto& f : flags_)
+        f &= std::uint8_t(~kScratch);
+    if (stats_.outsideObjects)
+        stats_.notes.push_back("left out " + std::to_string(stats_.outsideObjects) +
+                               " object(s) beside the body (the CT table, ...): the body is "
+                               "the largest connected region");
 }
 
-std::vector<char> Segmentation::classifyGas(const LumenComponents& comps) {
-    const auto& cs = comps.components();
-    // Lung candidates: big regions, and any region at the superior end (lung bases in a crop).
-    std::vector<char> lung(cs.size(), 0);
-    for (std::size_t c = 0; c < cs.size(); ++c)
-        lung[c] = voxelsToMl(cs[c].voxels) >= o_.lungMinMl || cs[c].touches[superiorFace_];
-    const std::vector<int> p25 = darkestQuartile(comps, lung);
-    long long largest = 0;
-    for (std::size_t c = 0; c < cs.size(); ++c) {
-        lung[c] = lung[c] && p25[c] > o_.lungP25Hu;
-        stats_.lungComponents += lung[c];
-        if (!lung[c])
-            largest = std::max(largest, cs[c].voxels);
-    }
-    std::vector<char> keep(cs.size(), 0);
-    for (std::size_t c = 0; c < cs.size(); ++c) {
-        if (lung[c] || voxelsToMl(cs[c].voxels) < o_.minComponentMl)
-            continue;
-        double diag2 = 0;
-        for (int a = 0; a < 3; ++a)
-            diag2 += std::pow((cs[c].hi[a] - cs[c].lo[a] + 1) * spacing_[a], 2);
-        const double eqDiameter = std::cbrt(6.0 * cs[c].voxels * voxelMm3_ / M_PI);
-        const double share = double(cs[c].voxels) / double(largest);
-        const bool tube = std::sqrt(diag2) >= o_.minElongation * eqDiameter;
-        keep[c] = share >= o_.keepFraction || (share >= o_.elongatedFraction && tube);
-        stats_.componentsKept += keep[c];
-    }
-    std::ostringstream note;
-    note << "kept " << stats_.componentsKept << " of " << cs.size()
-         << " gas regions inside the body (largest " << formatMl(voxelsToMl(largest))
-         << "; rule: >= " << o_.keepFraction * 100
-         << "% of the largest, or >= " << o_.elongatedFraction * 100
-         << "% and tube-like, and >= " << formatMl(o_.minComponentMl) << ")";
-    stats_.notes.push_back(note.str());
-    if (stats_.lungComponents)
-        stats_.notes.push_back("dropped " + std::to_string(stats_.lungComponents) +
-                               " lung region(s) (lung-like density)");
-    return keep;
+void Segmentation::removeCatheter() {
+    const CatheterChannel::Result channel =
+        CatheterChannel::remove(flags_, g_, {spacing_[0], spacing_[1], spacing_[2]}, siAxis_,
+                                kLumen, kOutside, o_.catheterMm);
+    stats_.catheterVoxels = channel.voxels;
+    stats_.catheterEnd = channel.innerEnd;
+    if (channel.voxels)
+        stats_.notes.push_back("took out a rectal catheter's air channel (" +
+                               formatMl(voxelsToMl(double(channel.voxels))) + ", narrower than " +
+                               std::to_string(int(o_.catheterMm)) +
+                               " mm and leading out of the body)");
 }
 
 void Segmentation::selectGas() {
@@ -234,7 +237,23 @@ void Segmentation::selectGas() {
     if (comps.components().empty())
         throw NoColonError("no colon found: no gas inside the body");
     step(0.4);
-    const std::vector<char> keep = classifyGas(comps);
+    GasRegionClassifier::Context context;
+    context.smoothHu = &smooth_;
+    context.grid = g_;
+    context.spacing = {spacing_[0], spacing_[1], spacing_[2]};
+    context.axesLps = axesLps_;
+    context.superiorFace = superiorFace_;
+    context.bodyLo = bodyLo_;
+    context.bodyHi = bodyHi_;
+    const std::vector<GasRegionKind> kinds =
+        GasRegionClassifier(context, o_).classify(comps, stats_);
+    std::vector<char> keep(kinds.size(), 0);
+    std::vector<std::string> names(kinds.size());
+    for (std::size_t c = 0; c < kinds.size(); ++c) {
+        keep[c] = kinds[c] == GasRegionKind::Colon;
+        names[c] = gasRegionName(kinds[c]);
+    }
+    regions_->add(comps, names, keep);
     long long largest = 0;
     for (std::size_t c = 0; c < keep.size(); ++c)
         largest = std::max(largest, keep[c] ? comps.components()[c].voxels : 0LL);
@@ -295,23 +314,71 @@ void Segmentation::growBoundary() {
     }
 }
 
+FluidLevels::Down Segmentation::supineDown() const {
+    // Lying supine, down is posterior: LPS +y, along the voxel axis closest to it.
+    FluidLevels::Down down;
+    for (int a = 0; a < 3; ++a)
+        if (std::abs(axesLps_[3 * a + 1]) > std::abs(axesLps_[3 * down.axis + 1]))
+            down.axis = a;
+    down.sign = axesLps_[3 * down.axis + 1] >= 0 ? 1 : -1;
+    return down;
+}
+
+void Segmentation::findDown() {
+    const long long minVotes = std::max<long long>(20, (long long)(50.0 / voxelMm3_));
+    down_ = FluidLevels::inferDown(flags_, g_, kLumen, kFluid, o_.levelReachVoxels, minVotes,
+                                   supineDown(), threads_);
+    stats_.downAxis = down_.axis;
+    stats_.downSign = down_.sign;
+    static const char* const names[3][2] = {
+        {"right", "left"}, {"anterior", "posterior"}, {"inferior", "superior"}};
+    const double* axis = &axesLps_[size_t(3 * down_.axis)];
+    int lps = 0;
+    for (int c = 1; c < 3; ++c)
+        if (std::abs(axis[c]) > std::abs(axis[lps]))
+            lps = c;
+    const bool positive = axis[lps] * down_.sign > 0;
+    const std::string side = names[lps][positive ? 1 : 0];
+    stats_.notes.push_back(down_.inferred
+                               ? "air-fluid levels lie " + side + " of the gas: that side is down"
+                               : "no air-fluid levels to tell which way is down: taken as " + side +
+                                     " (patient supine)");
+}
+
 void Segmentation::cleanse() {
     const auto fluid = std::int16_t(std::clamp(o_.fluidHu, -32768.0, 32767.0));
     for (std::size_t v = 0; v < flags_.size(); ++v)
         if (smooth_[v] > fluid && !(flags_[v] & (kOutside | kLumen)))
             flags_[v] |= kFluid;
+    findDown();
     LumenVolumeOps::dilateBit(flags_, g_, kLumen, kNearLumen, o_.rimVoxels, threads_);
     LumenComponents pools(flags_, g_, kFluid, true, true, threads_);
+    const std::vector<FluidLevels::Level> levels =
+        FluidLevels::levels(pools, flags_, g_, {spacing_[0], spacing_[1], spacing_[2]}, kLumen,
+                            down_, o_.levelReachVoxels);
     const std::vector<long long> contact = pools.countWith(flags_, kNearLumen);
     std::vector<char> join(contact.size(), 0);
+    std::vector<std::string> names(contact.size());
     int joined = 0;
     for (std::size_t c = 0; c < join.size(); ++c) {
         const double voxels = double(pools.components()[c].voxels);
-        join[c] = voxelsToMl(voxels) >= o_.minFluidMl && contact[c] >= 4 &&
-                  contact[c] >= o_.minFluidContact * voxels;
+        const FluidLevels::Level& level = levels[c];
+        join[c] = voxelsToMl(voxels) >= o_.minFluidMl && level.areaMm2 >= o_.minLevelAreaMm2 &&
+                  level.widthMm >= o_.minLevelWidthMm;
         joined += join[c];
+        stats_.fluidRegionsWithoutLevel +=
+            !join[c] && contact[c] > 0 && voxelsToMl(voxels) >= o_.minFluidMl;
         stats_.fluidVoxelsCleansed += join[c] ? pools.components()[c].voxels : 0;
+        if (join[c])
+            names[c] = "tagged fluid";
+        else if (contact[c] > 0 && voxelsToMl(voxels) >= o_.minFluidMl)
+            names[c] = "tagged fluid without an air-fluid level";
     }
+    regions_->add(pools, names, join);
+    if (stats_.fluidRegionsWithoutLevel)
+        stats_.notes.push_back("left out " + std::to_string(stats_.fluidRegionsWithoutLevel) +
+                               " tagged region(s) that touch the colon gas without an air-fluid "
+                               "level (contrast beyond the wall, a catheter)");
     if (!joined)
         return;
     step(0.75);
@@ -326,10 +393,11 @@ void Segmentation::cleanse() {
         }
         f &= std::uint8_t(~kScratch);
     }
-    stats_.notes.push_back(
-        "electronic cleansing: " + std::to_string(joined) + " tagged fluid pool(s), " +
-        formatMl(voxelsToMl(double(stats_.fluidVoxelsCleansed))) + ", joined the lumen with " +
-        std::to_string(stats_.rimVoxels) + " air-fluid rim voxels");
+    stats_.notes.push_back("electronic cleansing: " + std::to_string(joined) +
+                           " tagged fluid pool(s) at air-fluid levels, " +
+                           formatMl(voxelsToMl(double(stats_.fluidVoxelsCleansed))) +
+                           ", joined the lumen with " + std::to_string(stats_.rimVoxels) +
+                           " air-fluid rim voxels");
 }
 
 void Segmentation::fillHoles() {

@@ -65,6 +65,7 @@ json infoToJson(const StudyInfo& info) {
     j["camera_count"] = info.cameraCount;
     j["lumen_voxels"] = info.lumenVoxels;
     j["segments"] = info.segments;
+    j["path_lumen_coverage"] = info.pathLumenCoverage;
     json timings = json::object();
     for (const char* key : kTimingKeys) {
         const auto it = info.timingsS.find(key);
@@ -75,6 +76,21 @@ json infoToJson(const StudyInfo& info) {
     j["timings_s"] = timings;
     j["source"] = info.source;
     j["notes"] = info.notes;
+    json regions = json::array();
+    for (const StudyRegion& r : info.regions)
+        regions.push_back({{"id", r.id},
+                           {"kind", r.kind},
+                           {"kept", r.kept},
+                           {"volume_ml", r.volumeMl},
+                           {"centre_mm", r.centreMm}});
+    j["regions"] = regions;
+    json bridges = json::array();
+    for (const StudyBridge& b : info.bridges)
+        bridges.push_back({{"length_mm", b.lengthMm},
+                           {"crossed", b.crossed},
+                           {"from_mm", b.fromMm},
+                           {"to_mm", b.toMm}});
+    j["bridges"] = bridges;
     return j;
 }
 
@@ -116,6 +132,35 @@ template <class T> T number(const json& j, const char* key) {
     return j[key].get<T>();
 }
 
+/// The optional "regions" and "bridges" of study.json (studies before them have neither).
+void regionsFromJson(const json& j, StudyInfo& info) {
+    if (j.contains("regions") && j["regions"].is_array())
+        for (const auto& r : j["regions"]) {
+            if (!r.is_object())
+                throw InputError("study.json: a \"regions\" entry is not an object");
+            StudyRegion region;
+            region.id = number<int>(r, "id");
+            if (region.id < 1 || region.id > 65535)
+                throw InputError("study.json: a region id is out of range");
+            region.kind = r.value("kind", std::string());
+            region.kept = r.value("kept", false);
+            region.volumeMl = number<double>(r, "volume_ml");
+            region.centreMm = numbers<double, 3>(r, "centre_mm");
+            info.regions.push_back(region);
+        }
+    if (j.contains("bridges") && j["bridges"].is_array())
+        for (const auto& b : j["bridges"]) {
+            if (!b.is_object())
+                throw InputError("study.json: a \"bridges\" entry is not an object");
+            StudyBridge bridge;
+            bridge.lengthMm = number<double>(b, "length_mm");
+            bridge.crossed = b.value("crossed", std::string());
+            bridge.fromMm = numbers<double, 3>(b, "from_mm");
+            bridge.toMm = numbers<double, 3>(b, "to_mm");
+            info.bridges.push_back(bridge);
+        }
+}
+
 StudyInfo infoFromJson(const json& j) {
     StudyInfo info;
     info.dims = numbers<int, 3>(j, "dims");
@@ -130,6 +175,8 @@ StudyInfo infoFromJson(const json& j) {
     info.cameraCount = number<int>(j, "camera_count");
     info.lumenVoxels = number<long long>(j, "lumen_voxels");
     info.segments = number<int>(j, "segments");
+    if (j.contains("path_lumen_coverage") && j["path_lumen_coverage"].is_number())
+        info.pathLumenCoverage = j["path_lumen_coverage"].get<double>();
     if (!j.contains("timings_s") || !j["timings_s"].is_object())
         throw InputError("study.json: \"timings_s\" is missing");
     for (const char* key : kTimingKeys)
@@ -140,6 +187,7 @@ StudyInfo infoFromJson(const json& j) {
         for (const auto& n : j["notes"])
             if (n.is_string())
                 info.notes.push_back(n.get<std::string>());
+    regionsFromJson(j, info);
     return info;
 }
 
@@ -170,23 +218,58 @@ void checkStudyComplete(const Study& s) {
             throw InputError("cannot write the study: its volumes are on different grids");
 }
 
-} // namespace
+/// Optional volumes: written when present, an old copy removed when absent.
+const char* const kRegionsFile = "regions.vti";
+const char* const kPreparedLumenFile = "lumen_prepared.vti";
 
-void StudyFolder::write(const std::string& dir, const Study& study) {
+void writeOptionalImage(const std::string& path, vtkImageData* image) {
+    if (image)
+        StudyVtkFiles::writeImage(path, image);
+    else if (::unlink(path.c_str()) != 0 && errno != ENOENT)
+        throw IoError("cannot remove " + path + ": " + std::strerror(errno));
+}
+
+vtkSmartPointer<vtkImageData> readOptionalImage(const std::string& path, int scalarType,
+                                                const StudyInfo& info) {
+    if (!isFile(path))
+        return nullptr;
+    vtkSmartPointer<vtkImageData> image = StudyVtkFiles::readImage(path);
+    const std::string name = path.substr(path.find_last_of('/') + 1);
+    checkVolume(image, name.c_str(), scalarType, info);
+    return image;
+}
+
+/// Every study file, or (withCt false) those a correction changes: ct.vti and regions.vti
+/// stay as they are on disk.
+void writeFiles(const std::string& dir, const Study& study, bool withCt) {
     checkStudyComplete(study);
     makeDirectory(dir);
     // A study.json only ever sits beside a complete set of files.
     const std::string jsonPath = join(dir, "study.json");
     if (::unlink(jsonPath.c_str()) != 0 && errno != ENOENT)
         throw IoError("cannot replace " + jsonPath + ": " + std::strerror(errno));
-    StudyVtkFiles::writeImage(join(dir, "ct.vti"), study.ct);
+    if (withCt)
+        StudyVtkFiles::writeImage(join(dir, "ct.vti"), study.ct);
     StudyVtkFiles::writeImage(join(dir, "lumen.vti"), study.lumen);
     StudyVtkFiles::writeImage(join(dir, "distance.vti"), study.distance);
     StudyVtkFiles::writePolyData(join(dir, "colon.vtp"), study.surface);
     StudyVtkFiles::writePolyData(join(dir, "centerline.vtp"), study.centerline);
     writeFileAtomically(join(dir, "centerline.csv"),
                         StudyCenterlineCsv::format(study.path, study.info));
+    if (withCt)
+        writeOptionalImage(join(dir, kRegionsFile), study.regions);
+    writeOptionalImage(join(dir, kPreparedLumenFile), study.preparedLumen);
     writeFileAtomically(jsonPath, infoToJson(study.info).dump(2) + "\n");
+}
+
+} // namespace
+
+void StudyFolder::write(const std::string& dir, const Study& study) {
+    writeFiles(dir, study, true);
+}
+
+void StudyFolder::writeCorrected(const std::string& dir, const Study& study) {
+    writeFiles(dir, study, false);
 }
 
 Study StudyFolder::read(const std::string& dir) {
@@ -204,6 +287,8 @@ Study StudyFolder::read(const std::string& dir) {
     checkVolume(s.distance, "distance.vti", VTK_UNSIGNED_CHAR, s.info);
     s.surface = StudyVtkFiles::readPolyData(join(dir, "colon.vtp"));
     s.centerline = StudyVtkFiles::readPolyData(join(dir, "centerline.vtp"));
+    s.regions = readOptionalImage(join(dir, kRegionsFile), VTK_UNSIGNED_SHORT, s.info);
+    s.preparedLumen = readOptionalImage(join(dir, kPreparedLumenFile), VTK_UNSIGNED_CHAR, s.info);
     if (s.centerline->GetNumberOfPoints() != vtkIdType(s.path.size()))
         throw InputError("study files centerline.vtp and centerline.csv disagree (" +
                          std::to_string(s.centerline->GetNumberOfPoints()) + " vs " +

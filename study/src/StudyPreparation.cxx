@@ -6,12 +6,16 @@
 #include "wvc/core/Error.h"
 #include "wvc/study/CenterlineExtractor.h"
 #include "wvc/study/DistanceField.h"
+#include "wvc/study/StudyRegions.h"
+
+#include "FluidOnRoute.h"
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -52,6 +56,14 @@ private:
     Clock::time_point start_;
     int index_ = 0;
 };
+
+/// Tagged regions larger than this are not a fluid-filled segment (bone, most likely).
+constexpr double kMaxRouteFluidMl = 1000.0;
+
+long long countLumen(vtkImageData* lumen) {
+    const auto* m = static_cast<const std::uint8_t*>(lumen->GetScalarPointer());
+    return std::count_if(m, m + lumen->GetNumberOfPoints(), [](std::uint8_t v) { return v != 0; });
+}
 
 std::string plural(long long n, const char* word) {
     return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
@@ -114,6 +126,8 @@ Study prepareLoadedStudy(const LoadedVolume& volume, const PreparationOptions& o
     seg.threads = options.threads;
     LumenSegmentation lumen = LumenSegmenter::segment(volume.ct, volume.axesLps, seg, progress);
     study.lumen = lumen.lumen;
+    study.regions = lumen.regionIds;
+    study.info.regions = lumen.regions;
     study.info.lumenVoxels = lumen.stats.lumenVoxels;
     study.info.notes.insert(study.info.notes.end(), lumen.stats.notes.begin(),
                             lumen.stats.notes.end());
@@ -131,14 +145,29 @@ Study prepareLoadedStudy(const LoadedVolume& volume, const PreparationOptions& o
     clock.begin("centerline");
     CenterlineExtractor::Options co;
     co.stepMm = options.stepMm;
+    co.ct = study.ct;
+    co.rectumHint = lumen.stats.catheterEnd;
     CenterlineResult line =
         CenterlineExtractor::extract(study.lumen, fields.mm, volume.axesLps, co, progress);
+    std::vector<std::string> routeNotes;
+    if (FluidOnRoute::include(study.ct, study.lumen, line.joins, seg.fluidHu, kMaxRouteFluidMl,
+                              routeNotes, study.regions, &study.info.regions) > 0) {
+        // Fluid on the route joined the lumen: its distance field and path again.
+        fields = DistanceField::computeBoth(study.lumen, progress, options.threads);
+        study.distance = fields.voxels;
+        study.info.lumenVoxels = countLumen(study.lumen);
+        line = CenterlineExtractor::extract(study.lumen, fields.mm, volume.axesLps, co, progress);
+    }
     std::vector<float>().swap(fields.mm);
     study.path = std::move(line.points);
     study.centerline = makeCenterlinePolyData(study.path);
     study.info.centerlineLengthMm = line.lengthMm;
     study.info.cameraCount = int(study.path.size());
     study.info.segments = line.segments;
+    study.info.pathLumenCoverage = line.lumenCoverage;
+    study.info.bridges = StudyRegions::bridgesOf(line.joins, study.info);
+    StudyRegions::updateKept(study);
+    study.info.notes.insert(study.info.notes.end(), routeNotes.begin(), routeNotes.end());
     study.info.notes.insert(study.info.notes.end(), line.notes.begin(), line.notes.end());
     std::ostringstream cl;
     cl.precision(0);

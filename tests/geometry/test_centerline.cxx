@@ -266,3 +266,89 @@ TEST(Centerline, HonoursCancel) {
 }
 
 } // namespace
+
+namespace {
+
+/// A colon stretch with a loop: straight from z = 5 to 95 (the shortcut between z = 30 and 70)
+/// and a half circle of radius 20 mm bulging out to x = 50 between the same two points.
+Vec loopArc(double t) { // t in [0, pi]
+    return {30 + 20 * std::sin(t), 30, 50 - 20 * std::cos(t)};
+}
+Vec stem(double t) {
+    return {30, 30, t};
+}
+
+Phantom loopWithShortcut() {
+    Phantom ph({64, 60, 100}, {1.0, 1.0, 1.0});
+    ph.tube(stem, 5, 95, 4.0);
+    ph.tube(loopArc, 0, 3.14159265, 4.0);
+    return ph;
+}
+
+double nearestTo(const Phantom& ph, const wvc::CenterlineResult& r, const Vec& p) {
+    double best = 1e300;
+    for (const auto& q : r.points)
+        best = std::min(best, dist(ph.gridMm(q), p));
+    return best;
+}
+
+/// The path with a waypoint at `at` (grid mm from voxel 0).
+wvc::CenterlineResult throughWaypoint(Phantom& ph, const Vec& at) {
+    const std::vector<float> d = wvc::DistanceField::computeMm(ph.mask);
+    wvc::CenterlineExtractor::Options options;
+    const double* origin = ph.mask->GetOrigin();
+    options.waypointsMm = {{origin[0] + at[0], origin[1] + at[1], origin[2] + at[2]}};
+    return wvc::CenterlineExtractor::extract(ph.mask, d, kIdentity, options);
+}
+
+bool notedWaypoint(const wvc::CenterlineResult& r) {
+    return std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+        return n.find("waypoint") != std::string::npos;
+    });
+}
+
+} // namespace
+
+TEST(Centerline, AWaypointOnEitherWayRoundALoopIsFlownThrough) {
+    // Where two ways lead from one point to another (loops merged at the voxel grid), the
+    // reader's waypoint decides: round the loop through its apex, or along the shortcut.
+    Phantom ph = loopWithShortcut();
+    const auto round = throughWaypoint(ph, loopArc(1.5708));
+    EXPECT_LT(nearestTo(ph, round, loopArc(1.5708)), 2.0) << "through the loop's apex";
+    EXPECT_LT(nearestTo(ph, round, loopArc(0.6)), 2.0) << "round the loop, not in and out";
+    EXPECT_LT(nearestTo(ph, round, loopArc(2.5)), 2.0) << "round the loop, not in and out";
+    EXPECT_GT(nearestTo(ph, round, stem(50)), 10.0) << "not along the shortcut";
+    EXPECT_TRUE(notedWaypoint(round));
+    const auto shortcut = throughWaypoint(ph, stem(50));
+    EXPECT_LT(nearestTo(ph, shortcut, stem(50)), 2.0) << "along the shortcut";
+    EXPECT_GT(nearestTo(ph, shortcut, loopArc(1.5708)), 10.0) << "not round the loop";
+    for (const auto* r : {&round, &shortcut}) {
+        EXPECT_LT(dist(ph.gridMm(r->points.front()), stem(5)), 5.0) << "from the rectum end";
+        EXPECT_LT(dist(ph.gridMm(r->points.back()), stem(95)), 5.0) << "to the cecum end";
+    }
+    EXPECT_GT(round.lengthMm, shortcut.lengthMm + 15.0);
+}
+
+TEST(Centerline, ADeadEndWaypointIsVisitedAndTheRestKept) {
+    Phantom ph({50, 64, 70}, {1.0, 1.0, 1.0});
+    ph.tube(straight, 0, 55, 5.0);
+    ph.tube([](double t) { return Vec{25, 25 + t, 30}; }, 0, 18, 3.5); // a blind side branch
+    const auto r = throughWaypoint(ph, {25, 25 + 15, 30});
+    EXPECT_LT(nearestTo(ph, r, {25, 25 + 15, 30}), 5.0) << "into the branch";
+    EXPECT_LT(dist(ph.gridMm(r.points.front()), straight(0)), 3.0) << "from one end";
+    EXPECT_LT(dist(ph.gridMm(r.points.back()), straight(55)), 3.0) << "to the other";
+}
+
+TEST(Centerline, AWaypointOutsideTheLumenIsNotedAndLeftOut) {
+    Phantom ph({50, 50, 70}, {1.0, 1.0, 1.0});
+    ph.tube(straight, 0, 55, 5.0);
+    const std::vector<float> d = wvc::DistanceField::computeMm(ph.mask);
+    wvc::CenterlineExtractor::Options options;
+    options.waypointsMm = {{0.0, 0.0, 0.0}};
+    const auto r = wvc::CenterlineExtractor::extract(ph.mask, d, kIdentity, options);
+    const bool noted = std::any_of(r.notes.begin(), r.notes.end(), [](const auto& n) {
+        return n.find("waypoint 1 is not in the lumen") != std::string::npos;
+    });
+    EXPECT_TRUE(noted);
+    EXPECT_LT(dist(ph.gridMm(r.points.front()), straight(0)), 2.0);
+}

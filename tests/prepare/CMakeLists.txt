@@ -20,3 +20,10 @@ if(TARGET wvc_phantom)
     SOURCES test_prepare_accuracy.cxx
     LIBS wvc_prepare_test_support wvc_phantom wvc_study GTest::gtest_main)
 endif()
+if(TARGET wvc_phantom)
+  # Each hard case of real anatomy (wvc-phantom options) and the real colon model, scored.
+  wvc_add_test(NAME test_prepare_hard_cases LABEL app TIMEOUT 600
+    SOURCES test_prepare_hard_cases.cxx
+    LIBS wvc_prepare_test_support wvc_phantom wvc_study nlohmann_json::nlohmann_json
+    GTest::gtest_main)
+endif()

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -217,3 +218,37 @@ TEST(FaultyDicomSeries, EmptyFolderAndCancellation) {
 }
 
 } // namespace
+
+TEST(FaultyDicomSeries, CorruptJpeg2000SliceIsRefusedOrNoted) {
+    WVC_REQUIRE_SHARED_DATA(data);
+    // Two thirds of one slice's lossless JPEG 2000 stream scrambled (the fragment structure
+    // kept): the series is refused naming the corruption, or the slice is noted.
+    const std::string dir = wvc::test::scratchDir("corrupt-j2k");
+    const auto files = sortedFiles(data + "/abdomen-ct/dicom");
+    for (size_t f = 0; f < files.size(); ++f) {
+        const fs::path target = fs::path(dir) / files[f].filename();
+        if (f != 10) {
+            fs::create_symlink(files[f], target);
+            continue;
+        }
+        std::ifstream in(files[f], std::ios::binary);
+        std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
+        for (size_t b = bytes.size() * 3 / 10; b < bytes.size() * 95 / 100; ++b)
+            bytes[b] = char(bytes[b] ^ 0x5a);
+        std::ofstream(target, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+    }
+    try {
+        const wvc::LoadedVolume v = wvc::readCtVolume(dir);
+        const bool noted = std::any_of(v.notes.begin(), v.notes.end(), [](const std::string& n) {
+            return n.find(" of 20 (at ") != std::string::npos &&
+                   n.find("may be corrupt") != std::string::npos;
+        });
+        EXPECT_TRUE(noted) << "a corrupt slice loaded without a word";
+    } catch (const wvc::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("corrupt"), std::string::npos) << e.what();
+    }
+    // The sound series has no such note.
+    const wvc::LoadedVolume sound = wvc::readCtVolume(data + "/abdomen-ct/dicom");
+    for (const std::string& n : sound.notes)
+        EXPECT_EQ(n.find("may be corrupt"), std::string::npos) << n;
+}

@@ -12,3 +12,9 @@ endif()
 if(TARGET wvc-phantom) # the DICOM folder a new user opens first
   add_dependencies(test_workstation wvc-phantom)
 endif()
+# The correction round trip (include a dropped region, a waypoint, undo) in the real window.
+if(TARGET wvc-phantom AND TARGET wvc-prepare)
+  wvc_add_test(NAME test_workstation_corrections LABEL app SOURCES test_workstation_corrections.cxx
+    LIBS wvc_widgets_workstation Qt5::Test TIMEOUT 400)
+  add_dependencies(test_workstation_corrections wvc-phantom wvc-prepare)
+endif()

@@ -1,5 +1,7 @@
 #include "wvc/workstation/WorkstationWindow.h"
 
+#include "wvc/workstation/CorrectionsController.h"
+
 #include "wvc/workstation/NavigationController.h"
 #include "wvc/workstation/SceneViewWidget.h"
 #include "wvc/workstation/ServePanel.h"
@@ -67,6 +69,7 @@ WorkstationWindow::WorkstationWindow(QWidget* parent)
     serve_ = new ServePanel(this);
     addDockWidget(Qt::RightDockWidgetArea, serve_);
     serve_->hide();
+    buildCorrections();
     buildMenus();
     statusBar()->addPermanentWidget(position_ = new QLabel(this));
     statusBar()->showMessage(tr("Open a scan or a study folder (File menu)"));
@@ -217,7 +220,10 @@ void WorkstationWindow::buildFileMenu(QMenu* file) {
         QKeySequence(tr("Ctrl+Alt+E")));
     file->addAction(
         tr("Study &information..."), this,
-        [this] { QMessageBox::information(this, tr("Study information"), studyInfoText()); },
+        [this] {
+            studyInfoDock_->show();
+            studyInfoDock_->raise();
+        },
         QKeySequence(tr("Ctrl+I")));
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
@@ -342,6 +348,10 @@ void WorkstationWindow::showStudy(std::shared_ptr<const Study> study, const QStr
                                  .arg(count)
                                  .arg(views_->study().info.centerlineLengthMm, 0, 'f', 0));
     navigation_->reset(centerlineStops(views_->study()));
+    views_->overview().setCorrectionOverlaysVisible(true);
+    if (corrections_->study() != views_->sharedStudy())
+        corrections_->setStudy(views_->sharedStudy(), folder);
+    showStudyInfo();
     delete progress_;
     progress_ = nullptr;
     emit studyOpened(folder);
@@ -375,12 +385,21 @@ void WorkstationWindow::onSliceClicked(SliceKind kind, QPointF pixel) {
     if (!views_)
         return;
     const glm::dvec3 world = views_->lastPlane(kind).toWorld(glm::dvec2(pixel.x(), pixel.y()));
+    if (corrections_->clickAt(world))
+        return;
     navigation_->jumpTo(views_->nearestCamera(world));
 }
 
 void WorkstationWindow::onOverviewClicked(QPoint pos) {
     if (!views_)
         return;
+    glm::dvec3 picked;
+    if (corrections_->mode() != CorrectionsController::Mode::Navigate &&
+        views_->overview().pick(pos.x(), pos.y(), overview_->width(), overview_->height(),
+                                picked)) {
+        corrections_->clickAt(picked);
+        return;
+    }
     const auto points =
         views_->overview().projectCenterline(overview_->width(), overview_->height());
     int best = -1;

@@ -26,7 +26,7 @@
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
 
-class vtkPolyData;
+#include <vtkPolyData.h>
 
 namespace wvc {
 
@@ -42,10 +42,50 @@ const char* phantomSizeName(PhantomSize size);
 /// Parses "full", "medium" or "small"; throws InputError otherwise.
 PhantomSize parsePhantomSize(const std::string& name);
 
+/// @brief The hard cases seen on real scans, each off by default (the default phantom of a
+/// seed is unchanged). Any combination may be asked for.
+struct PhantomHardCases {
+    bool submerged = false;      ///< >= 150 mm of the descending colon filled with tagged fluid
+    bool kissing = false;        ///< the sigmoid's two limbs lie against each other over >= 20 mm
+    bool stomach = false;        ///< a large stomach gas bubble under the left diaphragm
+    bool oralContrast = false;   ///< contrast-filled small-bowel loops lying against the colon
+    bool collapsed = false;      ///< a 40 mm collapsed segment (no lumen) of the colon; with
+                                 ///< `submerged`, one at each end of the submerged stretch
+    bool tangledSigmoid = false; ///< a redundant sigmoid whose loops pile up in the pelvis
+    bool rectalTube = false;     ///< a rectal catheter with an air-filled balloon in the rectum
+    bool table = false;          ///< the CT table under the patient, with air inside it
+    /// Whether any hard case is on.
+    bool any() const {
+        return submerged || kissing || stomach || oralContrast || collapsed || tangledSigmoid ||
+               rectalTube || table;
+    }
+    /// Every hard case on.
+    static PhantomHardCases all() { return {true, true, true, true, true, true, true, true}; }
+};
+
 /// @brief What to generate. The same options always give the same phantom (same CT bytes).
 struct PhantomOptions {
     PhantomSize size = PhantomSize::Medium;
     std::uint32_t seed = 1;
+    PhantomHardCases hard;
+};
+
+/// @brief Labels of the distractor mask (PhantomTruth::distractors): what is not colon lumen
+/// but a segmentation could take for it.
+enum class PhantomDistractor : std::uint8_t {
+    None = 0,
+    Stomach = 1,            ///< stomach gas and its contents
+    SmallBowelGas = 2,      ///< small-bowel gas pockets
+    SmallBowelContrast = 3, ///< contrast-filled small-bowel loops
+    RectalTube = 4,         ///< the rectal catheter (wall and its air channel)
+    Table = 5               ///< the CT table and the air inside it
+};
+
+/// @brief A stretch of the true centerline (sample indices, inclusive) with a property.
+struct PhantomPathRange {
+    int firstIndex = 0;
+    int lastIndex = 0;
+    double lengthMm = 0;
 };
 
 /// @brief A polyp of known size: a soft-tissue sphere sitting on the colon wall.
@@ -95,6 +135,16 @@ struct PhantomTruth {
     std::vector<PhantomGasPocket> smallBowelPockets;
     std::string size; ///< "full", "medium", "small" or "voxelized"
     std::uint32_t seed = 0;
+    // The hard cases (PhantomHardCases), empty when off:
+    PhantomHardCases hard;
+    /// uint8 PhantomDistractor labels on the CT grid (null when no distractor is painted).
+    vtkSmartPointer<vtkImageData> distractors;
+    std::vector<PhantomPathRange> submergedRanges; ///< whole cross-section tagged fluid
+    std::vector<PhantomPathRange> collapsedRanges; ///< no lumen (walls touching)
+    /// Where two stretches of the colon lie against each other: the first stretch of each
+    /// contact, with the length over which the walls touch.
+    std::vector<PhantomPathRange> contactRanges;
+    double stomachGasMl = 0; ///< volume of the stomach gas bubble
 };
 
 /// @brief A phantom CT and its ground truth. `ct` is VTK_SHORT HU with origin and spacing set and
@@ -142,5 +192,14 @@ std::string phantomTruthPath(const std::string& ctPath);
 /// truth.trueLumen = inside the surface. Throws InputError for an empty or unusable surface.
 Phantom voxelizeColonSurface(vtkPolyData* colonSurfaceMm, double spacingMm,
                              const Progress& progress = {});
+/// The same with another limit on the voxels per axis (the spacing is raised past it).
+Phantom voxelizeColonSurface(vtkPolyData* colonSurfaceMm, double spacingMm, int maxDim,
+                             const Progress& progress = {});
+/// Reads a colon surface (VTK legacy polydata .vtk, or XML .vtp) in mm. Throws InputError
+/// when the file is missing, unreadable or holds no polygons.
+vtkSmartPointer<vtkPolyData> readColonSurface(const std::string& path);
+/// Reads an expert path beside a colon model ({"points": [[x, y, z], ...]}, mm, the
+/// surface's coordinates, rectum first). Throws IoError / InputError.
+std::vector<std::array<double, 3>> readColonPath(const std::string& path);
 
 } // namespace wvc

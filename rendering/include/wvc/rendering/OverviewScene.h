@@ -49,6 +49,12 @@ public:
     glm::dvec2 project(const glm::dvec3& worldMm, int width, int height) const;
     /// All centerline camera positions, projected as above.
     std::vector<glm::dvec2> projectCenterline(int width, int height) const;
+    /// Shows what preparation left out (dropped regions, orange) and its bridges across
+    /// non-lumen (red) beside the colon (off by default: the workstation's corrections).
+    void setCorrectionOverlaysVisible(bool visible);
+    /// The surface point (colon or dropped region) under pixel (x, y) of a `width` x `height`
+    /// viewport (y down); false when the pixel shows background.
+    bool pick(double x, double y, int width, int height, glm::dvec3& worldMm) const;
     /// The current camera position (set by setNavigation), in world mm.
     glm::dvec3 cameraPositionMm() const { return markerMm_; }
 
@@ -65,6 +71,9 @@ private:
     vtkSmartPointer<vtkActor> surface_;
     vtkSmartPointer<vtkActor> centerline_;
     vtkSmartPointer<vtkActor> marker_;
+    vtkSmartPointer<vtkActor> dropped_; ///< built when first shown
+    vtkSmartPointer<vtkActor> bridges_;
+    bool correctionActorsBuilt_ = false;
     vtkSmartPointer<vtkSphereSource> markerSource_;
 };
 

@@ -23,6 +23,23 @@ struct CenterlinePoint {
     double radiusMm = 0.0;         ///< distance to the lumen wall there
 };
 
+/// @brief A region preparation decided on: a gas region or a tagged-fluid pool, kept as
+/// colon lumen or dropped, and why (study.json "regions"; its voxels in regions.vti).
+struct StudyRegion {
+    int id = 0;                       ///< label in regions.vti (1..65535)
+    std::string kind;                 ///< "colon gas", "lung", "stomach", "small-bowel gas", ...
+    bool kept = false;                ///< in the prepared lumen
+    double volumeMl = 0;              ///< its volume
+    std::array<double, 3> centreMm{}; ///< a voxel of it near its centre (mm, grid world)
+};
+
+/// @brief A join of the path across something that is not lumen (study.json "bridges").
+struct StudyBridge {
+    double lengthMm = 0;
+    std::string crossed;                    ///< "58 mm soft tissue, 13 mm fat"
+    std::array<double, 3> fromMm{}, toMm{}; ///< its ends
+};
+
 /// @brief Scalar facts of a study, mirrored in study.json.
 struct StudyInfo {
     std::array<int, 3> dims{};
@@ -35,10 +52,14 @@ struct StudyInfo {
     double centerlineLengthMm = 0.0;
     int cameraCount = 0;
     long long lumenVoxels = 0;
-    int segments = 0;                       ///< colon pieces joined into the centerline
+    int segments = 0; ///< colon pieces joined into the centerline
+    /// Fraction of the lumen within the local radius plus 5 mm of some camera position.
+    double pathLumenCoverage = 0.0;
     std::map<std::string, double> timingsS; ///< load, segment, distance, centerline, surface
     std::string source;                     ///< the input the study was prepared from
     std::vector<std::string> notes;         ///< what preparation decided (study.json "notes")
+    std::vector<StudyRegion> regions;       ///< kept and dropped regions, by id
+    std::vector<StudyBridge> bridges;       ///< joins across non-lumen, rectum first
 };
 
 /// @brief A prepared study. All volumes share one grid (the input's): world = origin +
@@ -50,6 +71,11 @@ struct Study {
     vtkSmartPointer<vtkPolyData> surface;    ///< colon.vtp, lumen boundary triangles, mm
     vtkSmartPointer<vtkPolyData> centerline; ///< centerline.vtp, one polyline, mm
     std::vector<CenterlinePoint> path;       ///< camera positions, rectum first
+    /// VTK_UNSIGNED_SHORT region ids (StudyInfo::regions), 0 elsewhere; null in old studies.
+    vtkSmartPointer<vtkImageData> regions;
+    /// The lumen as preparation made it, before the radiologist's corrections (null when
+    /// none were applied: then it is `lumen`).
+    vtkSmartPointer<vtkImageData> preparedLumen;
     StudyInfo info;
 };
 

@@ -19,6 +19,7 @@ class QMenu;
 class QProgressDialog;
 class QSlider;
 class QDoubleSpinBox;
+class QDockWidget;
 
 namespace wvc {
 
@@ -29,6 +30,8 @@ class StudyOpener;
 class StudyViews;
 class SnapshotExporter;
 class ServePanel;
+class CorrectionsController;
+class CorrectionsPanel;
 struct NavigationState;
 
 /// @brief Main window of wvc-workstation.
@@ -48,6 +51,11 @@ public:
     NavigationController* navigation() const { return navigation_; }
     SnapshotExporter* exporter() const { return exporter_; }
     ServePanel* servePanel() const { return serve_; }
+    /// The radiologist's corrections of the open study (regions, waypoints, undo).
+    CorrectionsController* corrections() const { return corrections_; }
+    CorrectionsPanel* correctionsPanel() const { return correctionsPanel_; }
+    /// The dock of Study information and corrections (File > Study information).
+    QDockWidget* studyInfoDock() const { return studyInfoDock_; }
     SceneViewWidget* endoscopicWidget() const { return endoscopic_; }
     SceneViewWidget* overviewWidget() const { return overview_; }
     SliceImageWidget* sliceWidget(SliceKind kind) const { return slices_[int(kind)]; }
@@ -76,6 +84,11 @@ private:
     void buildNavigateMenu(QMenu* nav);
     void buildToolBar();
     void showStudy(std::shared_ptr<const Study> study, const QString& folder);
+    void buildCorrections();
+    /// A corrected study replaces the open one, at the camera nearest the old position.
+    void showCorrectedStudy(std::shared_ptr<const Study> study, double seconds);
+    /// Refills the Study information dock from the open study.
+    void showStudyInfo();
     void refresh(const NavigationState& state);
     void onProgress(const QString& stage, int index, double fraction);
     void onSliceClicked(SliceKind kind, QPointF pixel);
@@ -93,6 +106,9 @@ private:
     StudyOpener* opener_;
     SnapshotExporter* exporter_;
     ServePanel* serve_ = nullptr;
+    CorrectionsController* corrections_ = nullptr;
+    CorrectionsPanel* correctionsPanel_ = nullptr;
+    QDockWidget* studyInfoDock_ = nullptr;
     std::unique_ptr<StudyViews> views_;
     SceneViewWidget* endoscopic_ = nullptr;
     SceneViewWidget* overview_ = nullptr;
