@@ -17,12 +17,13 @@
 
 namespace {
 
-const char* const kUsage = "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR] "
-                           "[--size full|medium|small] [--seed N]";
+const char* const kUsage = "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR "
+                           "[--same-study-as DICOM]] [--size full|medium|small] [--seed N]";
 
 struct Arguments {
     std::string output;
     std::string dicomFolder;
+    wvc::PhantomDicomOptions dicomOptions;
     wvc::PhantomOptions options;
     bool help = false;
 };
@@ -47,6 +48,7 @@ Arguments parseArguments(int argc, char** argv) {
     wvc::cli::configure(app);
     app.add_option("-o,--output", a.output);
     app.add_option("--dicom", a.dicomFolder);
+    app.add_option("--same-study-as", a.dicomOptions.sameStudyAs);
     app.add_option("--size", size);
     app.add_option("--seed", seed);
     wvc::cli::Wording wording;
@@ -64,6 +66,11 @@ Arguments parseArguments(int argc, char** argv) {
         a.options.seed = parseSeed(seed);
     if (a.output.empty() && a.dicomFolder.empty())
         throw wvc::InputError(std::string("no output given (") + kUsage + ")");
+    if (!a.dicomOptions.sameStudyAs.empty() && a.dicomFolder.empty())
+        throw wvc::InputError(std::string("--same-study-as needs --dicom (") + kUsage + ")");
+    struct stat st;
+    if (!a.dicomOptions.sameStudyAs.empty() && ::stat(a.dicomOptions.sameStudyAs.c_str(), &st) != 0)
+        throw wvc::InputError("--same-study-as: " + a.dicomOptions.sameStudyAs + " does not exist");
     while (a.dicomFolder.size() > 1 && a.dicomFolder.back() == '/')
         a.dicomFolder.pop_back();
     return a;
@@ -127,7 +134,7 @@ int run(int argc, char** argv) {
     }
     if (!args.dicomFolder.empty()) {
         t0 = std::chrono::steady_clock::now();
-        wvc::writePhantomDicom(phantom, args.dicomFolder);
+        wvc::writePhantomDicom(phantom, args.dicomFolder, args.dicomOptions);
         const auto& t = phantom.truth;
         std::printf("wrote %s (DICOM CT series, %d slices of %dx%d at %.1fx%.1f mm, %.1f mm "
                     "apart, %.1f s)\n",

@@ -5,6 +5,8 @@
 
 #include <vtkDICOMCTGenerator.h>
 #include <vtkDICOMMetaData.h>
+#include <vtkDICOMParser.h>
+#include <vtkDICOMUtilities.h>
 #include <vtkDICOMWriter.h>
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
@@ -14,7 +16,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <system_error>
+#include <vector>
 
 namespace wvc {
 
@@ -42,14 +46,72 @@ vtkSmartPointer<vtkImageData> storedValues(vtkImageData* ct) {
     return stored;
 }
 
-vtkSmartPointer<vtkDICOMMetaData> seriesMetaData(const PhantomTruth& truth) {
+/// The patient and study tags a second series of the same examination shares with the first.
+const DC::EnumType kSharedPatientStudyTags[] = {DC::PatientName,
+                                                DC::PatientID,
+                                                DC::PatientBirthDate,
+                                                DC::PatientSex,
+                                                DC::StudyInstanceUID,
+                                                DC::StudyDate,
+                                                DC::StudyTime,
+                                                DC::StudyID,
+                                                DC::AccessionNumber,
+                                                DC::StudyDescription,
+                                                DC::ReferringPhysicianName};
+
+/// The header (no pixel data) of `path`, or of the first DICOM file in it when it is a folder.
+vtkSmartPointer<vtkDICOMMetaData> readStudyHeader(const std::string& path) {
+    std::vector<fs::path> candidates;
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {
+        for (const auto& entry : fs::directory_iterator(path, ec))
+            if (entry.is_regular_file(ec))
+                candidates.push_back(entry.path());
+        std::sort(candidates.begin(), candidates.end());
+    } else {
+        candidates.emplace_back(path);
+    }
+    for (const fs::path& file : candidates) {
+        auto meta = vtkSmartPointer<vtkDICOMMetaData>::New();
+        vtkNew<vtkDICOMParser> parser;
+        parser->SetFileName(file.string().c_str());
+        parser->SetMetaData(meta);
+        parser->Update();
+        if (parser->GetErrorCode() == 0 && !meta->Get(DC::StudyInstanceUID).AsString().empty())
+            return meta;
+    }
+    throw InputError("no DICOM file with a Study Instance UID in " + path +
+                     " (the study the phantom series should join)");
+}
+
+/// Patient and study of a new examination, or of the one `sameStudyAs` belongs to; the series
+/// number follows that study's series.
+void setPatientAndStudy(vtkDICOMMetaData* meta, const PhantomTruth& truth,
+                        const PhantomDicomOptions& options) {
+    if (options.sameStudyAs.empty()) {
+        meta->Set(DC::PatientName, "WVC^PHANTOM");
+        meta->Set(DC::PatientID, "WVC-PHANTOM-" + std::to_string(truth.seed));
+        meta->Set(DC::PatientSex, "O");
+        const std::string now = vtkDICOMUtilities::GenerateDateTime(nullptr); // YYYYMMDDHHMMSS..
+        meta->Set(DC::StudyDate, now.substr(0, 8));
+        meta->Set(DC::StudyTime, now.substr(8, 6));
+        meta->Set(DC::StudyDescription, "CT colonography (synthetic phantom)");
+        meta->Set(DC::SeriesNumber, 1);
+        return;
+    }
+    vtkSmartPointer<vtkDICOMMetaData> first = readStudyHeader(options.sameStudyAs);
+    for (DC::EnumType tag : kSharedPatientStudyTags)
+        if (first->Has(tag))
+            meta->Set(tag, first->Get(tag));
+    meta->Set(DC::SeriesNumber, first->Get(DC::SeriesNumber).AsInt() + 1);
+}
+
+vtkSmartPointer<vtkDICOMMetaData> seriesMetaData(const PhantomTruth& truth,
+                                                 const PhantomDicomOptions& options) {
     auto meta = vtkSmartPointer<vtkDICOMMetaData>::New();
-    meta->Set(DC::PatientName, "WVC^PHANTOM");
-    meta->Set(DC::PatientID, "WVC-PHANTOM-" + std::to_string(truth.seed));
-    meta->Set(DC::PatientSex, "O");
+    setPatientAndStudy(meta, truth, options);
     meta->Set(DC::PatientPosition, "HFS"); // head first supine: +y (posterior) is dependent
     meta->Set(DC::BodyPartExamined, "COLON");
-    meta->Set(DC::StudyDescription, "CT colonography (synthetic phantom)");
     meta->Set(DC::SeriesDescription,
               "wvc phantom " + truth.size + " seed " + std::to_string(truth.seed));
     meta->Set(DC::Manufacturer, "wvc");
@@ -58,7 +120,8 @@ vtkSmartPointer<vtkDICOMMetaData> seriesMetaData(const PhantomTruth& truth) {
     return meta;
 }
 
-void writeSeries(const Phantom& phantom, const std::string& folder) {
+void writeSeries(const Phantom& phantom, const std::string& folder,
+                 const PhantomDicomOptions& options) {
     vtkImageData* ct = phantom.ct;
     double origin[3];
     ct->GetOrigin(origin);
@@ -68,7 +131,7 @@ void writeSeries(const Phantom& phantom, const std::string& folder) {
     vtkNew<vtkDICOMCTGenerator> generator;
     vtkNew<vtkDICOMWriter> writer;
     writer->SetInputData(storedValues(ct));
-    writer->SetMetaData(seriesMetaData(phantom.truth));
+    writer->SetMetaData(seriesMetaData(phantom.truth, options));
     writer->SetGenerator(generator);
     writer->SetPatientMatrix(placement);
     writer->SetMemoryRowOrderToFileNative(); // row j = 0 is the first row of each file
@@ -89,7 +152,8 @@ void writeSeries(const Phantom& phantom, const std::string& folder) {
 
 } // namespace
 
-void writePhantomDicom(const Phantom& phantom, const std::string& folder) {
+void writePhantomDicom(const Phantom& phantom, const std::string& folder,
+                       const PhantomDicomOptions& options) {
     if (!phantom.ct || phantom.ct->GetScalarType() != VTK_SHORT)
         throw InputError("writePhantomDicom needs a phantom CT in int16 HU");
     fs::path target = fs::path(folder).lexically_normal();
@@ -108,7 +172,7 @@ void writePhantomDicom(const Phantom& phantom, const std::string& folder) {
     if (!fs::create_directory(tmp, ec))
         throw IoError("cannot create " + tmp.string() + ": " + ec.message());
     try {
-        writeSeries(phantom, tmp.string());
+        writeSeries(phantom, tmp.string(), options);
         if (fs::exists(target, ec))
             fs::remove(target, ec); // the empty folder it replaces
         fs::rename(tmp, target, ec);

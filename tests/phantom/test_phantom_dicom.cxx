@@ -7,6 +7,9 @@
 #include "wvc/study/VolumeReader.h"
 
 #include <gtest/gtest.h>
+#include <vtkDICOMMetaData.h>
+#include <vtkDICOMParser.h>
+#include <vtkNew.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -24,6 +27,21 @@ namespace {
 const Phantom& smallPhantom() {
     static const Phantom phantom = generatePhantom({PhantomSize::Small, 7});
     return phantom;
+}
+
+/// The header of one DICOM file, read with vtk-dicom.
+vtkSmartPointer<vtkDICOMMetaData> header(const std::string& file) {
+    auto meta = vtkSmartPointer<vtkDICOMMetaData>::New();
+    vtkNew<vtkDICOMParser> parser;
+    parser->SetFileName(file.c_str());
+    parser->SetMetaData(meta);
+    parser->Update();
+    EXPECT_EQ(parser->GetErrorCode(), 0u) << file;
+    return meta;
+}
+
+std::string tag(vtkDICOMMetaData* meta, DC::EnumType t) {
+    return meta->Get(t).AsString();
 }
 
 } // namespace
@@ -97,4 +115,38 @@ TEST(PhantomDicom, WvcPhantomWritesASeriesFolder) {
     const int busy = std::system(again.c_str());
     ASSERT_TRUE(WIFEXITED(busy));
     EXPECT_EQ(WEXITSTATUS(busy), 4) << "an existing series is an I/O error, not replaced";
+}
+
+TEST(PhantomDicom, ASecondSeriesJoinsThePatientAndStudyOfTheFirst) {
+    const std::string dir = test::scratchDir("phantom-dicom-study");
+    writePhantomDicom(smallPhantom(), dir + "/first");
+    const Phantom second = generatePhantom({PhantomSize::Small, 8});
+    PhantomDicomOptions options;
+    options.sameStudyAs = dir + "/first";
+    writePhantomDicom(second, dir + "/second", options);
+    const auto a = header(dir + "/first/CT0001.dcm");
+    const auto b = header(dir + "/second/CT0045.dcm");
+    EXPECT_EQ(tag(a, DC::PatientName), "WVC^PHANTOM");
+    EXPECT_EQ(tag(a, DC::PatientID), "WVC-PHANTOM-7");
+    EXPECT_EQ(tag(a, DC::SeriesNumber), "1");
+    EXPECT_EQ(tag(a, DC::StudyDate).size(), 8u) << "a new study is dated";
+    for (DC::EnumType t : {DC::PatientName, DC::PatientID, DC::PatientSex, DC::StudyInstanceUID,
+                           DC::StudyDate, DC::StudyTime, DC::StudyDescription})
+        EXPECT_EQ(tag(b, t), tag(a, t)) << "shared tag " << vtkDICOMTag(t);
+    EXPECT_FALSE(tag(a, DC::StudyInstanceUID).empty());
+    EXPECT_NE(tag(b, DC::SeriesInstanceUID), tag(a, DC::SeriesInstanceUID)) << "a new series";
+    EXPECT_NE(tag(b, DC::SOPInstanceUID), tag(a, DC::SOPInstanceUID));
+    EXPECT_EQ(tag(b, DC::SeriesNumber), "2");
+    EXPECT_EQ(tag(b, DC::SeriesDescription), "wvc phantom small seed 8");
+    const std::vector<DicomSeriesInfo> both = [&] {
+        fs::create_directories(dir + "/both");
+        fs::copy(dir + "/first", dir + "/both/first");
+        fs::copy(dir + "/second", dir + "/both/second");
+        return listDicomSeries(dir + "/both");
+    }();
+    EXPECT_EQ(both.size(), 2u) << "two series of one study";
+
+    options.sameStudyAs = dir + "/missing";
+    EXPECT_THROW(writePhantomDicom(second, dir + "/third", options), InputError);
+    EXPECT_FALSE(fs::exists(dir + "/third"));
 }

@@ -120,13 +120,25 @@ Phantom generatePhantom(const PhantomOptions& options, const Progress& progress 
 /// another extension, IoError when a file cannot be written.
 void writePhantom(const Phantom& phantom, const std::string& ctPath);
 
+/// @brief Choices for writePhantomDicom.
+struct PhantomDicomOptions {
+    /// A DICOM file, or a folder holding one, whose patient and study the new series joins
+    /// (a second series of the same examination, as supine and prone are): its patient
+    /// (name, ID, birth date, sex) and study (Study Instance UID, date, time, ID, accession
+    /// number, description) are copied, and the series number is one more than its own.
+    /// Empty: a new patient WVC^PHANTOM and a new study dated now, series number 1.
+    std::string sameStudyAs;
+};
+
 /// Writes the phantom CT as a DICOM CT series into `folder`, one file per axial slice
 /// (`CT0001.dcm` = the most inferior): modality CT, identity orientation (1\0\0\0\1\0), image
 /// positions and spacing of the CT grid, stored values HU + 1024 with rescale slope 1 and
-/// intercept -1024, patient WVC^PHANTOM. Written into a temporary folder beside `folder` and
-/// renamed onto it at the end. Throws IoError when `folder` exists and is not empty, or a file
-/// cannot be written.
-void writePhantomDicom(const Phantom& phantom, const std::string& folder);
+/// intercept -1024, patient WVC^PHANTOM (or the patient of options.sameStudyAs), a new
+/// Series Instance UID. Written into a temporary folder beside `folder` and renamed onto it at
+/// the end. Throws IoError when `folder` exists and is not empty, or a file cannot be written;
+/// InputError when options.sameStudyAs holds no readable DICOM file.
+void writePhantomDicom(const Phantom& phantom, const std::string& folder,
+                       const PhantomDicomOptions& options = {});
 /// Reads a `<stem>.truth.json` written by writePhantom, and the lumen mask it references
 /// (beside it). Throws IoError / InputError.
 PhantomTruth readPhantomTruth(const std::string& truthJsonPath);
