@@ -6,7 +6,8 @@ packages=(
   libvtk9-dev libvtk9-qt-dev libvtk-dicom-dev libgdcm-dev
   qtbase5-dev libqt5opengl5-dev
   libturbojpeg0-dev libjpeg-turbo-progs zlib1g-dev libpng-dev libglm-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev
+  libdcmtk-dev dcmtk
+  libgtest-dev orthanc curl
   xvfb xauth mesa-utils libgl1-mesa-dri
   clang clang-format libclang-rt-14-dev
   imagemagick python3 python3-pil
@@ -23,3 +24,8 @@ if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The orthanc package starts a system-wide Orthanc where systemd runs. wvc's tests and bench
+# start their own on free ports; the service this script just installed is not wanted.
+if [[ " ${missing[*]} " == *" orthanc "* ]] && [ -d /run/systemd/system ]; then
+  $SUDO systemctl disable --now orthanc >/dev/null 2>&1 || true
+fi
