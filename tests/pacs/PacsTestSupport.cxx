@@ -5,10 +5,9 @@
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 
 namespace wvc::test {
 
@@ -45,7 +44,8 @@ void writePhantomSeries(const std::string& dir, int seed, const std::string& sam
         args.push_back(sameStudyAs);
     }
     const ProcessResult r = runProgram("wvc-phantom", args);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
+    if (r.exitCode != 0)
+        throw std::runtime_error("wvc-phantom failed: " + r.err);
 }
 
 PacsWorld& pacsWorld() {

@@ -29,7 +29,8 @@ PacsWorld& pacsWorld();
 /// Ends it (stops Orthanc); for the program's last test or its environment's teardown.
 void endPacsWorld();
 
-/// `wvc-phantom --dicom DIR --size small --seed SEED [--same-study-as OTHER]`; asserts success.
+/// `wvc-phantom --dicom DIR --size small --seed SEED [--same-study-as OTHER]`; throws when it
+/// fails.
 void writePhantomSeries(const std::string& dir, int seed, const std::string& sameStudyAs = {});
 /// A program of the build ($WVC_BIN_DIR/NAME) run with `args` (30 s limit).
 ProcessResult runProgram(const std::string& name, const std::vector<std::string>& args);

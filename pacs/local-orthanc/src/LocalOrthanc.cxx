@@ -240,6 +240,18 @@ std::string LocalOrthanc::seriesId(const std::string& seriesUid) {
     return {};
 }
 
+std::string LocalOrthanc::seriesOfInstance(const std::string& instanceId) {
+    const HttpAnswer a = rest().get("/instances/" + instanceId);
+    return a.status == 200 ? nlohmann::json::parse(a.body).value("ParentSeries", "") : "";
+}
+
+std::string LocalOrthanc::seriesUid(const std::string& seriesId) {
+    const HttpAnswer a = rest().get("/series/" + seriesId);
+    if (a.status != 200)
+        return {};
+    return nlohmann::json::parse(a.body)["MainDicomTags"].value("SeriesInstanceUID", "");
+}
+
 std::vector<std::string> LocalOrthanc::instancesOf(const std::string& seriesId) {
     const HttpAnswer a = rest().get("/series/" + seriesId);
     if (a.status != 200)

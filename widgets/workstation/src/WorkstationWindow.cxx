@@ -1,6 +1,8 @@
 #include "wvc/workstation/WorkstationWindow.h"
 
 #include "wvc/workstation/NavigationController.h"
+#include "wvc/workstation/PacsDialog.h"
+#include "wvc/workstation/PacsSendDialog.h"
 #include "wvc/workstation/SceneViewWidget.h"
 #include "wvc/workstation/ServePanel.h"
 #include "wvc/workstation/SliceImageWidget.h"
@@ -203,6 +205,10 @@ void WorkstationWindow::buildFileMenu(QMenu* file) {
     file->addAction(
         tr("Open &folder (DICOM or study)..."), this, [this] { chooseAndOpen(true); },
         QKeySequence(tr("Ctrl+Shift+O")));
+    file->addAction(
+        tr("Open from &PACS..."), this,
+        [this] { PacsDialog::openFor(this, [this](const QString& f) { openPath(f); }); },
+        QKeySequence(tr("Ctrl+Shift+P")));
     recentMenu_ = file->addMenu(tr("&Recent studies"));
     rebuildRecentMenu();
     file->addSeparator();
@@ -215,6 +221,8 @@ void WorkstationWindow::buildFileMenu(QMenu* file) {
     file->addAction(
         tr("Export fly-through &sequence..."), exporter_, [this] { exporter_->exportSequence(); },
         QKeySequence(tr("Ctrl+Alt+E")));
+    file->addAction(tr("Send DICOM files to P&ACS..."), this,
+                    [this] { PacsSendDialog::chooseAndSend(this); });
     file->addAction(
         tr("Study &information..."), this,
         [this] { QMessageBox::information(this, tr("Study information"), studyInfoText()); },

@@ -61,6 +61,10 @@ public:
     std::vector<std::string> upload(const std::vector<std::string>& files);
     /// Orthanc's ID of the series with this DICOM UID ("" when it has none).
     std::string seriesId(const std::string& seriesUid);
+    /// Orthanc's ID of the series an instance (by Orthanc's instance ID) belongs to.
+    std::string seriesOfInstance(const std::string& instanceId);
+    /// The Series Instance UID of a series (by Orthanc's series ID).
+    std::string seriesUid(const std::string& seriesId);
     /// Orthanc's instance IDs of a series (by Orthanc's series ID).
     std::vector<std::string> instancesOf(const std::string& seriesId);
     /// The file in Orthanc's storage folder that holds an instance.
