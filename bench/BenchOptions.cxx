@@ -24,6 +24,9 @@ const char* const kPaperUsage = "usage: wvc-bench paper --study STUDY_DIR -o OUT
 const char* const kPrepareUsage =
     "usage: wvc-bench prepare [--size full|medium|small] [--threads N] [--no-vtk]";
 
+const char* const kPacsUsage =
+    "usage: wvc-bench pacs [--size full|medium|small] [--runs N] [--nagle]";
+
 /// A subcommand whose every mistake is its usage line.
 cli::Wording usageOnly(const char* usage) {
     cli::Wording w;
@@ -216,6 +219,30 @@ PrepareBenchOptions parsePrepareBenchOptions(const std::vector<std::string>& arg
         o.size = parsePhantomSize(size);
     if (app.count("--threads"))
         o.threads = std::max(0, std::atoi(threads.c_str()));
+    return o;
+}
+
+PacsBenchOptions parsePacsBenchOptions(const std::vector<std::string>& args) {
+    PacsBenchOptions o;
+    std::string size, runs;
+    CLI::App app("wvc-bench pacs");
+    cli::configure(app);
+    app.add_option("--size", size);
+    app.add_option("--runs", runs);
+    app.add_flag("--nagle", o.nagle);
+    if (!cli::parse(app, args, usageOnly(kPacsUsage))) {
+        o.help = true;
+        return o;
+    }
+    if (app.count("--size"))
+        o.size = parsePhantomSize(size);
+    if (app.count("--runs")) {
+        char* end = nullptr;
+        const long n = std::strtol(runs.c_str(), &end, 10);
+        if (runs.empty() || *end != '\0' || n < 1 || n > 20)
+            throw InputError(kPacsUsage);
+        o.runs = int(n);
+    }
     return o;
 }
 

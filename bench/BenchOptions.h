@@ -64,4 +64,13 @@ struct PrepareBenchOptions {
 };
 PrepareBenchOptions parsePrepareBenchOptions(const std::vector<std::string>& args);
 
+/// @brief `wvc-bench pacs`.
+struct PacsBenchOptions {
+    PhantomSize size = PhantomSize::Full;
+    int runs = 3;       ///< alternated runs of each method (1 to 20)
+    bool nagle = false; ///< --nagle: Orthanc as Debian ships it (Nagle's algorithm on)
+    bool help = false;
+};
+PacsBenchOptions parsePacsBenchOptions(const std::vector<std::string>& args);
+
 } // namespace wvc::bench

@@ -4,6 +4,7 @@
 /// storage SCP) against downloading the same series from Orthanc's REST archive endpoint
 /// with curl, alternated in one run; prints the medians and the ratio.
 
+#include "BenchOptions.h"
 #include "BenchRegistry.h"
 
 #include "wvc/core/Error.h"
@@ -27,30 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-/// @brief Command line of the PACS bench.
-struct PacsBenchArgs {
-    wvc::PhantomSize size = wvc::PhantomSize::Full;
-    int runs = 3;
-    bool nagle = false; ///< Orthanc as Debian ships it (Nagle's algorithm on)
-};
-
-PacsBenchArgs parseArgs(int argc, char** argv) {
-    PacsBenchArgs a;
-    for (int n = 1; n < argc; ++n) {
-        const std::string arg = argv[n];
-        if (arg == "--size" && n + 1 < argc)
-            a.size = wvc::parsePhantomSize(argv[++n]);
-        else if (arg == "--runs" && n + 1 < argc)
-            a.runs = std::clamp(std::atoi(argv[++n]), 1, 20);
-        else if (arg == "--nagle")
-            a.nagle = true;
-        else
-            throw wvc::InputError(
-                "usage: wvc-bench pacs [--size full|medium|small] [--runs N] [--nagle]");
-    }
-    return a;
-}
 
 /// Wall seconds of a program run to its end; throws when it fails.
 double timedRun(const std::vector<std::string>& argv) {
@@ -113,7 +90,10 @@ void print(const char* name, const Timing& t, double baseline) {
 }
 
 int runPacsBench(int argc, char** argv) {
-    const PacsBenchArgs args = parseArgs(argc, argv);
+    const wvc::bench::PacsBenchOptions args =
+        wvc::bench::parsePacsBenchOptions(std::vector<std::string>(argv + 1, argv + argc));
+    if (args.help) // the usage was printed
+        return 0;
     const fs::path dir =
         fs::temp_directory_path() / ("wvc-bench-pacs-" + std::to_string(::getpid()));
     fs::create_directories(dir);

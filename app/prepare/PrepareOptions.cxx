@@ -21,6 +21,14 @@ double parseStep(const std::string& text) {
     return v;
 }
 
+int parseTimeout(const std::string& text) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || v < 1 || v > 3600)
+        throw InputError("--timeout wants a number of seconds from 1 to 3600, not '" + text + "'");
+    return int(v);
+}
+
 cli::Wording wording() {
     cli::Wording w;
     w.usage = PrepareOptions::usage();
@@ -33,20 +41,22 @@ cli::Wording wording() {
 } // namespace
 
 const char* PrepareOptions::usage() {
-    return "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series "
-           "NUMBER|UID|DESC]";
+    return "usage: wvc-prepare INPUT|dicom://AET@HOST:PORT/SERIES_UID -o STUDY_DIR [--force] "
+           "[--step-mm S] [--series NUMBER|UID|DESC] [--aet WVC] [--timeout S]";
 }
 
 PrepareOptions PrepareOptions::parse(const std::vector<std::string>& args) {
     PrepareOptions o;
     std::vector<std::string> inputs;
-    std::string step;
+    std::string step, timeout;
     CLI::App app("wvc-prepare");
     cli::configure(app);
     app.add_flag("--force", o.force);
     app.add_option("-o,--output", o.studyDir);
     app.add_option("--step-mm", step);
     app.add_option("--series", o.series);
+    app.add_option("--aet", o.aeTitle);
+    app.add_option("--timeout", timeout);
     app.add_option("input", inputs);
     const cli::Wording w = wording();
     if (!cli::parse(app, args, w)) {
@@ -60,6 +70,8 @@ PrepareOptions PrepareOptions::parse(const std::vector<std::string>& args) {
                          w.suffix);
     if (app.count("--step-mm"))
         o.stepMm = parseStep(step);
+    if (app.count("--timeout"))
+        o.timeoutS = parseTimeout(timeout);
     if (!inputs.empty())
         o.input = inputs[0];
     if (o.input.empty() || o.studyDir.empty())

@@ -12,8 +12,10 @@ struct PrepareOptions {
     std::string input, studyDir;
     bool force = false;
     double stepMm = 1.0;
-    std::string series; ///< DICOM SeriesNumber or SeriesInstanceUID; empty: most slices
-    bool help = false;  ///< -h/--help: parse() printed the usage
+    std::string series;          ///< DICOM SeriesNumber or SeriesInstanceUID; empty: most slices
+    std::string aeTitle = "WVC"; ///< wvc's AE title for a dicom:// input
+    int timeoutS = 30;           ///< seconds to wait for the PACS of a dicom:// input
+    bool help = false;           ///< -h/--help: parse() printed the usage
 
     static PrepareOptions parse(const std::vector<std::string>& args);
     static const char* usage();

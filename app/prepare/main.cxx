@@ -1,11 +1,15 @@
 /// @file main.cxx
-/// @brief `wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series S]`: prepares a CT
-/// colonography scan into a study folder. Needs no display. One line per stage on stdout; any
-/// failure is one line on stderr and the exit code of its kind (2 input, 3 no colon, 4 io).
+/// @brief `wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series S] [--aet WVC]
+/// [--timeout S]`: prepares a CT colonography scan into a study folder; INPUT may be
+/// dicom://AET@HOST:PORT/SERIES_UID, retrieved from the PACS into the local series cache
+/// first (pacs::resolveScanInput). Needs no display. One line per stage on stdout; any
+/// failure is one line on stderr and the exit code of its kind (2 input, 3 no colon, 4 io,
+/// 5 the PACS).
 
 #include "PrepareOptions.h"
 
 #include "wvc/core/Error.h"
+#include "wvc/pacs/DicomUrl.h"
 #include "wvc/study/StudyFolder.h"
 #include "wvc/study/StudyPreparation.h"
 
@@ -41,8 +45,9 @@ bool sameFile(const std::string& a, const std::string& b) {
     return a == b;
 }
 
-/// True (after saying so) when the study folder already holds a valid study of this input.
-bool reuseExisting(const wvc::PrepareOptions& a) {
+/// True (after saying so) when the study folder already holds a valid study of this input
+/// (`source`: the input as the study records it).
+bool reuseExisting(const wvc::PrepareOptions& a, const std::string& source) {
     if (a.force || !wvc::StudyFolder::exists(a.studyDir))
         return false;
     wvc::Study existing;
@@ -53,9 +58,9 @@ bool reuseExisting(const wvc::PrepareOptions& a) {
                   << "); preparing it again" << std::endl;
         return false;
     }
-    if (!sameFile(existing.info.source, a.input))
+    if (!sameFile(existing.info.source, source))
         throw wvc::InputError(a.studyDir + " holds a study of '" + existing.info.source +
-                              "', not of '" + a.input + "'; use --force to replace it");
+                              "', not of '" + source + "'; use --force to replace it");
     if (!a.series.empty()) { // the existing study may be of another series of this folder
         std::cout << "preparing series " << a.series << " of " << a.input << " again in "
                   << a.studyDir << std::endl;
@@ -68,8 +73,13 @@ bool reuseExisting(const wvc::PrepareOptions& a) {
 }
 
 int run(const wvc::PrepareOptions& a) {
-    if (reuseExisting(a))
+    if (reuseExisting(a, wvc::pacs::scanSourceOf(a.input)))
         return 0;
+    wvc::pacs::ScanInputOptions pacs;
+    pacs.callingAeTitle = a.aeTitle;
+    pacs.timeoutS = a.timeoutS;
+    pacs.report = [](const std::string& line) { std::cout << line << std::endl; };
+    const wvc::pacs::ScanInput scan = wvc::pacs::resolveScanInput(a.input, pacs);
     wvc::PreparationOptions options;
     options.stepMm = a.stepMm;
     options.dicomSeries = a.series;
@@ -79,7 +89,8 @@ int run(const wvc::PrepareOptions& a) {
         std::cout << "[" << r.index << "/" << r.count << "] " << r.stage << ": " << seconds << " s"
                   << (r.summary.empty() ? "" : ", ") << r.summary << std::endl;
     };
-    wvc::Study study = wvc::prepareStudy(a.input, options);
+    wvc::Study study = wvc::prepareStudy(scan.path, options);
+    study.info.source = scan.source;
     for (const std::string& note : study.info.notes) // what preparation decided, and why
         std::cout << "note: " << note << std::endl;
     const auto start = std::chrono::steady_clock::now();

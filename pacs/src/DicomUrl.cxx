@@ -3,6 +3,8 @@
 #include "wvc/core/Error.h"
 #include "wvc/pacs/SeriesCache.h"
 
+#include <filesystem>
+
 namespace wvc::pacs {
 
 namespace {
@@ -38,6 +40,10 @@ DicomUrl parseDicomUrl(const std::string& input) {
     return url;
 }
 
+std::string scanSourceOf(const std::string& input) {
+    return isDicomUrl(input) ? parseDicomUrl(input).text() : input;
+}
+
 ScanInput resolveScanInput(const std::string& input, const ScanInputOptions& options) {
     if (!isDicomUrl(input))
         return {input, input, false};
@@ -55,8 +61,14 @@ ScanInput resolveScanInput(const std::string& input, const ScanInputOptions& opt
                                     cache.root());
     bool retrieved = false;
     const std::string folder = cache.fetch(pacs, url.seriesUid, {}, options.progress, &retrieved);
-    if (options.report && retrieved)
-        options.report("retrieved series " + url.seriesUid + " into " + folder);
+    if (options.report && retrieved) {
+        std::size_t images = 0;
+        std::error_code ec;
+        for (const auto& e : std::filesystem::directory_iterator(folder, ec))
+            images += e.path().extension() == ".dcm" ? 1 : 0;
+        options.report("retrieved " + std::to_string(images) + " images of series " +
+                       url.seriesUid + " into " + folder);
+    }
     return {folder, url.text(), true};
 }
 

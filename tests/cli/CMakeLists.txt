@@ -20,7 +20,7 @@ endif()
 
 # Every program run for real with --help and with a bad command line.
 set(wvc_programs wvc-prepare wvc-render wvc-server wvc-client wvc-workstation wvc-bench
-  wvc-phantom)
+  wvc-phantom wvc-pacs)
 set(wvc_all_programs TRUE)
 foreach(p IN LISTS wvc_programs)
   if(NOT TARGET ${p})

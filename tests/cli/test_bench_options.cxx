@@ -149,4 +149,21 @@ TEST(BenchOptions, Prepare) {
     EXPECT_NE(errorOf(parsePrepareBenchOptions, {"--size", "huge"}), "");
 }
 
+TEST(BenchOptions, Pacs) {
+    const PacsBenchOptions o = parsePacsBenchOptions({"--size", "small", "--runs", "5", "--nagle"});
+    EXPECT_EQ(o.size, wvc::PhantomSize::Small);
+    EXPECT_EQ(o.runs, 5);
+    EXPECT_TRUE(o.nagle);
+    const PacsBenchOptions d = parsePacsBenchOptions({});
+    EXPECT_EQ(d.size, wvc::PhantomSize::Full);
+    EXPECT_EQ(d.runs, 3);
+    EXPECT_FALSE(d.nagle);
+    const std::string usage =
+        "usage: wvc-bench pacs [--size full|medium|small] [--runs N] [--nagle]";
+    expectHelp(parsePacsBenchOptions, usage);
+    EXPECT_EQ(errorOf(parsePacsBenchOptions, {"--runs"}), usage);
+    EXPECT_EQ(errorOf(parsePacsBenchOptions, {"--runs", "0"}), usage);
+    EXPECT_EQ(errorOf(parsePacsBenchOptions, {"--bogus"}), usage);
+}
+
 } // namespace

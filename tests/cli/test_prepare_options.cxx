@@ -15,7 +15,8 @@ std::string errorOf(const std::vector<std::string>& args) {
 }
 
 const std::string kUsage =
-    "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series NUMBER|UID|DESC]";
+    "usage: wvc-prepare INPUT|dicom://AET@HOST:PORT/SERIES_UID -o STUDY_DIR [--force] "
+    "[--step-mm S] [--series NUMBER|UID|DESC] [--aet WVC] [--timeout S]";
 
 TEST(PrepareOptions, EveryOptionIsParsed) {
     const PrepareOptions o = PrepareOptions::parse(
@@ -26,6 +27,11 @@ TEST(PrepareOptions, EveryOptionIsParsed) {
     EXPECT_DOUBLE_EQ(o.stepMm, 0.5);
     EXPECT_EQ(o.series, "3");
     EXPECT_FALSE(o.help);
+    const PrepareOptions pacs = PrepareOptions::parse(
+        {"dicom://ORTHANC@pacs:4242/1.2.3", "-o", "s", "--aet", "READER1", "--timeout", "5"});
+    EXPECT_EQ(pacs.input, "dicom://ORTHANC@pacs:4242/1.2.3");
+    EXPECT_EQ(pacs.aeTitle, "READER1");
+    EXPECT_EQ(pacs.timeoutS, 5);
     EXPECT_EQ(PrepareOptions::parse({"-", "--output", "s"}).input, "-") << "'-' is an input";
 }
 
@@ -34,6 +40,8 @@ TEST(PrepareOptions, Defaults) {
     EXPECT_FALSE(o.force);
     EXPECT_DOUBLE_EQ(o.stepMm, 1.0);
     EXPECT_EQ(o.series, "");
+    EXPECT_EQ(o.aeTitle, "WVC");
+    EXPECT_EQ(o.timeoutS, 30);
 }
 
 TEST(PrepareOptions, HelpPrintsTheUsage) {
@@ -56,6 +64,9 @@ TEST(PrepareOptions, MistakesInItsOwnWords) {
     EXPECT_EQ(errorOf({}), "no input; " + kUsage);
     EXPECT_EQ(errorOf({"-o", "x"}), "no input; " + kUsage);
     EXPECT_EQ(errorOf({"scan"}), "no -o STUDY_DIR; " + kUsage);
+    EXPECT_EQ(errorOf({"a", "-o", "x", "--timeout", "0"}),
+              "--timeout wants a number of seconds from 1 to 3600, not '0'");
+    EXPECT_EQ(errorOf({"a", "-o", "x", "--aet"}), "--aet needs a value; " + kUsage);
     EXPECT_EQ(errorOf({"a", "-o", "x", "--step-mm", "zero"}),
               "--step-mm wants a number of millimetres from 0.1 to 20, not 'zero'");
     EXPECT_EQ(errorOf({"a", "-o", "x", "--step-mm", "-1"}),

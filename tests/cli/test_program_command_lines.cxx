@@ -83,7 +83,8 @@ protected:
 
 TEST_F(ProgramCommandLines, Prepare) {
     const std::string usage =
-        "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series NUMBER|UID|DESC]";
+        "usage: wvc-prepare INPUT|dicom://AET@HOST:PORT/SERIES_UID -o STUDY_DIR [--force] "
+        "[--step-mm S] [--series NUMBER|UID|DESC] [--aet WVC] [--timeout S]";
     const ProgramRun r = run("wvc-prepare", "--help");
     EXPECT_EQ(r.exitCode, 0);
     EXPECT_EQ(r.out, usage + "\n");
@@ -175,8 +176,45 @@ TEST_F(ProgramCommandLines, Phantom) {
     expectHelp("wvc-phantom", "--help", "usage: wvc-phantom [-o CT.nii.gz]");
     expectRefusal("wvc-phantom", "--seed",
                   "wvc-phantom: --seed needs a value (usage: "
-                  "wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR] "
+                  "wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR [--same-study-as DICOM]] "
                   "[--size full|medium|small] [--seed N])");
+    expectRefusal("wvc-phantom", "-o x.nii.gz --same-study-as y",
+                  "wvc-phantom: --same-study-as needs --dicom (usage: wvc-phantom [-o CT.nii.gz] "
+                  "[--dicom OUT_DIR [--same-study-as DICOM]] [--size full|medium|small] "
+                  "[--seed N])");
+}
+
+TEST_F(ProgramCommandLines, Pacs) {
+    expectHelp("wvc-pacs", "--help",
+               "usage: wvc-pacs echo  --pacs AET@HOST:PORT [--aet WVC] [--timeout S]\n");
+    expectHelp("wvc-pacs", "get -h", "usage: wvc-pacs echo ");
+    expectRefusal("wvc-pacs", "",
+                  "wvc-pacs: no verb given: echo, find, get or store "
+                  "(wvc-pacs --help)");
+    expectRefusal("wvc-pacs", "fetch",
+                  "wvc-pacs: unknown verb 'fetch': echo, find, get or "
+                  "store (wvc-pacs --help)");
+    expectRefusal("wvc-pacs", "echo --pacs X@h:1 --bogus",
+                  "wvc-pacs: unknown option '--bogus' for echo (wvc-pacs --help)");
+    expectRefusal("wvc-pacs", "echo --pacs", "wvc-pacs: --pacs needs a value (wvc-pacs --help)");
+    expectRefusal("wvc-pacs", "echo", "wvc-pacs: --pacs AET@HOST:PORT is needed (wvc-pacs --help)");
+    expectRefusal("wvc-pacs", "echo --pacs nohost:1",
+                  "wvc-pacs: 'nohost:1' names no AE title (expected AET@HOST:PORT, e.g. "
+                  "ORTHANC@pacs.example.org:4242)");
+    expectRefusal("wvc-pacs", "echo --pacs X@h:1 --timeout 0",
+                  "wvc-pacs: --timeout wants a number from 1 to 3600, not '0'");
+    expectRefusal("wvc-pacs", "echo --pacs X@h:1 --aet TOO-LONG-FOR-AN-AE-TITLE",
+                  "wvc-pacs: wvc's AE title 'TOO-LONG-FOR-AN-AE-TITLE' is not an AE title (1 to "
+                  "16 printable ASCII characters, no backslash)");
+    expectRefusal("wvc-pacs", "get --pacs X@h:1 -o d",
+                  "wvc-pacs: --series UID is needed "
+                  "(wvc-pacs --help)");
+    expectRefusal("wvc-pacs", "get --pacs X@h:1 --series 1.2 -o d --move-port 70000",
+                  "wvc-pacs: --move-port wants a number from 1 to 65535, not '70000'");
+    expectRefusal("wvc-pacs", "store --pacs X@h:1",
+                  "wvc-pacs: no files to store (wvc-pacs --help)");
+    expectRefusal("wvc-pacs", "find --pacs X@h:1 extra",
+                  "wvc-pacs: unexpected argument 'extra' for find (wvc-pacs --help)");
 }
 
 } // namespace

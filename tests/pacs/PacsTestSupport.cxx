@@ -6,6 +6,7 @@
 #include <dcmtk/dcmdata/dcfilefo.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -53,6 +54,8 @@ PacsWorld& pacsWorld() {
         return *world();
     auto w = std::make_unique<PacsWorld>();
     w->dir = makeScratchDir("pacs");
+    // The programs under test keep retrieved series here, never in the user's own cache.
+    ::setenv("WVC_PACS_CACHE", (w->dir + "/cache").c_str(), 0);
     w->orthanc = std::make_unique<pacs::LocalOrthanc>(pacs::LocalOrthancOptions{});
     w->supine = w->dir + "/supine";
     w->second = w->dir + "/second";

@@ -24,7 +24,8 @@ struct PacsWorld {
     std::string studyUid; ///< their Study Instance UID
 };
 
-/// Starts Orthanc and uploads the two series through its REST API (once per program).
+/// Starts Orthanc and uploads the two series through its REST API (once per program); sets
+/// WVC_PACS_CACHE to a scratch folder unless it is set.
 PacsWorld& pacsWorld();
 /// Ends it (stops Orthanc); for the program's last test or its environment's teardown.
 void endPacsWorld();

@@ -211,6 +211,72 @@ TEST(PacsOrthanc, StoreMakesTheFilesVisibleInOrthancsRestApi) {
     EXPECT_EQ(w.orthanc->rest().remove("/series/" + id).status, 200); // leave the world as found
 }
 
+TEST(PacsOrthanc, PrepareFromADicomUrlGivesTheStudyOfTheFolderAndKeepsTheSeries) {
+    PacsWorld& w = pacsWorld();
+    const std::string dir = makeScratchDir("pacs-prepare");
+    const std::string cache = std::getenv("WVC_PACS_CACHE"); // set by pacsWorld()
+    const std::string url = "dicom://" + node() + "/" + w.supineUid;
+    const ProcessResult fromPacs = runProgram("wvc-prepare", {url, "-o", dir + "/from-pacs"});
+    ASSERT_EQ(fromPacs.exitCode, 0) << fromPacs.err;
+    EXPECT_NE(fromPacs.out.find("retrieving series " + w.supineUid + " from " + node() +
+                                " (C-GET as WVC) into the cache " + cache + "\n"),
+              std::string::npos)
+        << fromPacs.out;
+    EXPECT_NE(fromPacs.out.find("retrieved 90 images of series " + w.supineUid), std::string::npos)
+        << fromPacs.out;
+    expectNoPatientName(fromPacs);
+    const ProcessResult fromFolder =
+        runProgram("wvc-prepare", {w.supine, "-o", dir + "/from-folder"});
+    ASSERT_EQ(fromFolder.exitCode, 0) << fromFolder.err;
+    std::vector<std::string> a, b;
+    for (const std::string& f : filesIn(dir + "/from-pacs"))
+        a.push_back(fs::path(f).filename().string());
+    for (const std::string& f : filesIn(dir + "/from-folder"))
+        b.push_back(fs::path(f).filename().string());
+    ASSERT_EQ(a, b);
+    for (const std::string& name : a) {
+        if (name == "study.json")
+            continue;
+        EXPECT_TRUE(readText(dir + "/from-pacs/" + name) == readText(dir + "/from-folder/" + name))
+            << name << " differs";
+    }
+    nlohmann::json ja = nlohmann::json::parse(readText(dir + "/from-pacs/study.json"));
+    nlohmann::json jb = nlohmann::json::parse(readText(dir + "/from-folder/study.json"));
+    EXPECT_EQ(ja["source"], url) << "the study says where it came from";
+    EXPECT_EQ(jb["source"], w.supine);
+    for (auto* j : {&ja, &jb}) {
+        j->erase("source");
+        j->erase("timings_s");
+    }
+    EXPECT_EQ(ja, jb) << "the same study, but for its source and its timings";
+
+    // The series is kept: with the PACS hung, the cache still serves it.
+    w.orthanc->pause();
+    const ProcessResult cached =
+        runProgram("wvc-prepare", {url, "-o", dir + "/again", "--timeout", "1"});
+    const ProcessResult reused = runProgram("wvc-prepare", {url, "-o", dir + "/from-pacs"});
+    w.orthanc->resume();
+    EXPECT_EQ(cached.exitCode, 0) << cached.err;
+    EXPECT_NE(cached.out.find("series " + w.supineUid + " is in the cache"), std::string::npos)
+        << cached.out;
+    EXPECT_EQ(reused.exitCode, 0) << reused.err;
+    EXPECT_NE(reused.out.find("reusing the study in " + dir + "/from-pacs"), std::string::npos)
+        << reused.out;
+
+    const std::string unknown = "dicom://" + node() + "/1.2.826.0.1.3680043.2.99999.2";
+    const ProcessResult none = runProgram("wvc-prepare", {unknown, "-o", dir + "/none"});
+    EXPECT_EQ(none.exitCode, 5) << none.err;
+    EXPECT_NE(none.err.find("holds no series 1.2.826.0.1.3680043.2.99999.2"), std::string::npos)
+        << none.err;
+    EXPECT_FALSE(fs::exists(dir + "/none"));
+    EXPECT_FALSE(fs::exists(cache + "/1.2.826.0.1.3680043.2.99999.2"));
+    const ProcessResult wrongAet =
+        runProgram("wvc-prepare", {unknown, "-o", dir + "/none", "--aet", "STRANGER"});
+    EXPECT_EQ(wrongAet.exitCode, 5);
+    EXPECT_NE(wrongAet.err.find("calling AE title not recognized"), std::string::npos)
+        << wrongAet.err;
+}
+
 TEST(PacsOrthanc, WrongAeTitlesAreRefusedInOneLine) {
     const pacs::PacsNode n = pacsWorld().orthanc->node();
     const std::string wrongCalled = "NOT-ORTHANC@" + n.host + ":" + std::to_string(n.port);
@@ -316,7 +382,13 @@ TEST(PacsOrthanc, APacsThatIsDownIsSaidSo) {
     const ProcessResult get =
         wvcPacs({"get", "--pacs", node(), "--series", w.secondUid, "-o", out + "/series"});
     const ProcessResult store = wvcPacs({"store", "--pacs", node(), w.second});
+    const ProcessResult prepare =
+        runProgram("wvc-prepare", {"dicom://" + node() + "/" + w.secondUid, "-o", out + "/study"});
     w.orthanc->start();
+    EXPECT_EQ(prepare.exitCode, 5) << prepare.err;
+    EXPECT_NE(prepare.err.find("wvc-prepare: PACS " + node() + " is down"), std::string::npos)
+        << prepare.err;
+    EXPECT_FALSE(fs::exists(out + "/study"));
     expectOneLineFailure(echo, "is down: nothing listens at 127.0.0.1:");
     expectOneLineFailure(get, "is down");
     expectOneLineFailure(store, "is down");

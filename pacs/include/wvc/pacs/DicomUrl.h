@@ -39,6 +39,10 @@ struct ScanInput {
     bool fromPacs = false;
 };
 
+/// What a study prepared from `input` records as its source: the dicom:// URL as
+/// DicomUrl::text() writes it, or the input itself. Throws InputError for a malformed URL.
+std::string scanSourceOf(const std::string& input);
+
 /// A file or folder is returned as it is. A dicom:// URL is retrieved with C-GET into the
 /// series cache (or found there) and its cache folder returned. Throws InputError for a
 /// malformed URL and the PacsErrors for a PACS that fails.
