@@ -83,7 +83,7 @@ struct Timing {
 
 void print(const char* name, const Timing& t, double baseline) {
     const double m = median(t.seconds);
-    std::printf("  %-34s %7.2f s  (runs:", name, m);
+    std::printf("  %-38s %7.2f s  (runs:", name, m);
     for (double s : t.seconds)
         std::printf(" %.2f", s);
     std::printf(")  %6.1f MB  %5.2fx REST\n", double(t.bytes) / 1e6, m / baseline);

@@ -25,8 +25,8 @@ std::vector<ProposedContext> getContexts() {
 }
 
 void sendGetRequest(Association& a, DcmDataset& keys) {
-    const T_ASC_PresentationContextID id =
-        a.require(UID_GETStudyRootQueryRetrieveInformationModel, "C-GET");
+    const T_ASC_PresentationContextID id = a.require(UID_GETStudyRootQueryRetrieveInformationModel,
+                                                     "C-GET (retrieve with C-MOVE instead)");
     T_DIMSE_Message message{};
     message.CommandField = DIMSE_C_GET_RQ;
     T_DIMSE_C_GetRQ& request = message.msg.CGetRQ;

@@ -5,9 +5,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sys/types.h>
 #include <system_error>
 
 namespace wvc::pacs {
@@ -33,6 +36,21 @@ void writeManifest(const fs::path& folder, const PacsClient& client, const Retri
         files.push_back(fs::path(f).filename().string());
     j["files"] = files;
     writeFileAtomically((folder / kManifest).string(), j.dump(1) + "\n");
+}
+
+/// Removes temporary folders of this series that a process which has since died left behind
+/// ("<uid>.tmp-<pid>-<n>", see temporaryPathBeside).
+void removeStaleTemporaries(const fs::path& root, const std::string& seriesUid) {
+    const std::string stem = seriesUid + ".tmp-";
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(root, ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind(stem, 0) != 0)
+            continue;
+        const long pid = std::strtol(name.c_str() + stem.size(), nullptr, 10);
+        if (pid > 0 && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH)
+            fs::remove_all(e.path(), ec);
+    }
 }
 
 } // namespace
@@ -90,6 +108,7 @@ std::string SeriesCache::fetch(PacsClient& client, const std::string& seriesUid,
         throw IoError("cannot create the PACS cache folder " + root_);
     if (fs::exists(folder, ec))
         fs::remove_all(folder, ec); // not complete (its manifest is missing or wrong)
+    removeStaleTemporaries(root_, seriesUid);
     const fs::path tmp(temporaryPathBeside(folder.string()));
     if (!fs::create_directory(tmp, ec))
         throw IoError("cannot create " + tmp.string() + ": " + ec.message());

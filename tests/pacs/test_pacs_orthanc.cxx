@@ -211,7 +211,7 @@ TEST(PacsOrthanc, StoreMakesTheFilesVisibleInOrthancsRestApi) {
     EXPECT_EQ(w.orthanc->rest().remove("/series/" + id).status, 200); // leave the world as found
 }
 
-TEST(PacsOrthanc, PrepareFromADicomUrlGivesTheStudyOfTheFolderAndKeepsTheSeries) {
+TEST(PacsOrthanc, PrepareFromADicomUrlGivesTheStudyOfTheFolder) {
     PacsWorld& w = pacsWorld();
     const std::string dir = makeScratchDir("pacs-prepare");
     const std::string cache = std::getenv("WVC_PACS_CACHE"); // set by pacsWorld()
@@ -249,8 +249,15 @@ TEST(PacsOrthanc, PrepareFromADicomUrlGivesTheStudyOfTheFolderAndKeepsTheSeries)
         j->erase("timings_s");
     }
     EXPECT_EQ(ja, jb) << "the same study, but for its source and its timings";
+}
 
-    // The series is kept: with the PACS hung, the cache still serves it.
+TEST(PacsOrthanc, ASeriesPreparedFromThePacsIsKeptAndUsedAgainWithoutIt) {
+    PacsWorld& w = pacsWorld();
+    const std::string dir = makeScratchDir("pacs-kept");
+    const std::string url = "dicom://" + node() + "/" + w.supineUid;
+    const ProcessResult first = runProgram("wvc-prepare", {url, "-o", dir + "/from-pacs"});
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    // With the PACS hung, the cache still serves the series and the study is reused.
     w.orthanc->pause();
     const ProcessResult cached =
         runProgram("wvc-prepare", {url, "-o", dir + "/again", "--timeout", "1"});
@@ -262,7 +269,11 @@ TEST(PacsOrthanc, PrepareFromADicomUrlGivesTheStudyOfTheFolderAndKeepsTheSeries)
     EXPECT_EQ(reused.exitCode, 0) << reused.err;
     EXPECT_NE(reused.out.find("reusing the study in " + dir + "/from-pacs"), std::string::npos)
         << reused.out;
+}
 
+TEST(PacsOrthanc, PreparingAnUnknownOrRefusedSeriesLeavesNoStudyAndNoCacheEntry) {
+    const std::string dir = makeScratchDir("pacs-prepare-refused");
+    const std::string cache = std::getenv("WVC_PACS_CACHE");
     const std::string unknown = "dicom://" + node() + "/1.2.826.0.1.3680043.2.99999.2";
     const ProcessResult none = runProgram("wvc-prepare", {unknown, "-o", dir + "/none"});
     EXPECT_EQ(none.exitCode, 5) << none.err;
@@ -321,6 +332,15 @@ TEST(PacsOrthanc, AnIncompleteRetrieveLeavesNoSeriesAndNoCacheEntry) {
     const ProcessResult r = wvcPacs({"get", "--pacs", node(), "--series", uid, "-o", dir + "/got"});
     expectOneLineFailure(r, "incomplete retrieve of series " + uid);
     expectNothingLike(dir, "got");
+    const ProcessResult prepare =
+        runProgram("wvc-prepare", {"dicom://" + node() + "/" + uid, "-o", dir + "/study"});
+    EXPECT_EQ(prepare.exitCode, 5) << prepare.err;
+    EXPECT_NE(prepare.err.find("incomplete retrieve of series " + uid), std::string::npos)
+        << prepare.err;
+    EXPECT_FALSE(fs::exists(dir + "/study")) << "no partial study";
+    const std::string programsCache = std::getenv("WVC_PACS_CACHE");
+    EXPECT_FALSE(fs::exists(programsCache + "/" + uid)) << "no cached series that looks complete";
+    expectNothingLike(programsCache, uid);
     pacs::SeriesCache cache(dir + "/cache");
     pacs::PacsClient client(w.orthanc->node());
     EXPECT_THROW(cache.fetch(client, uid), pacs::PacsIncompleteError);

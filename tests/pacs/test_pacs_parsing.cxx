@@ -6,6 +6,7 @@
 
 #include "wvc/core/Error.h"
 #include "wvc/pacs/DicomUrl.h"
+#include "wvc/pacs/PacsErrors.h"
 #include "wvc/pacs/PacsNode.h"
 #include "wvc/pacs/PacsRecords.h"
 #include "wvc/pacs/SeriesCache.h"
@@ -124,6 +125,18 @@ TEST(SeriesCache, ASeriesIsCachedOnlyWithAManifestThatListsFilesThatAreThere) {
     EXPECT_TRUE(cache.contains(uid));
     { std::ofstream(root + "/1.2.3.4/wvc-series.json") << "{ broken"; }
     EXPECT_FALSE(cache.contains(uid));
+}
+
+TEST(SeriesCache, ATemporaryFolderOfADeadProcessIsNotACachedSeries) {
+    const std::string root = test::makeScratchDir("pacs-cache-stale");
+    fs::create_directories(root + "/1.2.3.tmp-999999-0"); // pid_max is below 999999 here
+    { std::ofstream(root + "/1.2.3.tmp-999999-0/x.dcm") << "x"; }
+    SeriesCache cache(root);
+    EXPECT_FALSE(cache.contains("1.2.3"));
+    PacsClient nobody({"NOBODY", "127.0.0.1", 1}, {"WVC", 2});
+    EXPECT_THROW(cache.fetch(nobody, "1.2.3"), PacsUnreachableError);
+    EXPECT_FALSE(fs::exists(root + "/1.2.3.tmp-999999-0")) << "the dead process's folder went";
+    EXPECT_TRUE(fs::is_empty(root)) << "and the failed fetch left nothing";
 }
 
 TEST(SeriesCache, TheDefaultRootFollowsTheEnvironment) {

@@ -12,8 +12,9 @@ namespace wvc::pacs {
 /// @brief A folder of retrieved series, `<root>/<Series Instance UID>/`, each holding the
 /// series' files and `wvc-series.json` (the PACS, the image count, the files). A series
 /// folder appears only complete: it is retrieved into a temporary folder beside it, its count
-/// checked against the PACS's, and renamed into place. A cached series is used again without
-/// asking the PACS.
+/// checked against the PACS's, and renamed into place (a temporary folder left by a process
+/// that died is removed by the next fetch of that series). A cached series is used again
+/// without asking the PACS.
 class SeriesCache {
 public:
     /// `root` is created when the first series is retrieved. Empty: defaultRoot().
