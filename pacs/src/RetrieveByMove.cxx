@@ -41,7 +41,8 @@ void onMoveResponse(void* data, T_DIMSE_C_MoveRQ*, int, T_DIMSE_C_MoveRSP*) {
 RetrieveOutcome retrieveByMove(const PacsNode& pacs, const PacsClientOptions& options,
                                DcmDataset& keys, const std::string& folder, int expected, int port,
                                const Progress& progress) {
-    StorageListener listener(port, options.callingAeTitle, pacs, folder, options.timeoutS);
+    StorageListener listener(port, options.callingAeTitle, pacs, folder, options.timeoutS,
+                             expected);
     listener.start();
     Association a(
         pacs, options.callingAeTitle, options.timeoutS,

@@ -29,9 +29,9 @@ void answerEcho(T_ASC_Association* assoc, T_ASC_PresentationContextID id,
 } // namespace
 
 StorageListener::StorageListener(int port, std::string ourAet, PacsNode peer, std::string folder,
-                                 int timeoutS)
+                                 int timeoutS, int expected)
     : port_(port), ourAet_(std::move(ourAet)), peer_(std::move(peer)), folder_(std::move(folder)),
-      timeoutS_(timeoutS) {
+      timeoutS_(timeoutS), expected_(expected) {
     setUpDcmtk();
     if (port < 1 || port > 65535)
         throw InputError("--move-port must be a port from 1 to 65535");
@@ -84,6 +84,8 @@ void StorageListener::run() {
             ASC_dropSCPAssociation(assoc);
             ASC_destroyAssociation(&assoc);
         }
+        if (expected_ > 0 && int(files().size()) >= expected_)
+            return; // everything came: stop() need not wait for the next poll
     }
 }
 

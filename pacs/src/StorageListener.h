@@ -21,8 +21,10 @@ namespace wvc::pacs {
 class StorageListener {
 public:
     /// Binds `port` now (PacsError when it cannot, e.g. in use). `ourAet` is the called AE
-    /// title it answers to, `peer` the PACS whose AE title may call it.
-    StorageListener(int port, std::string ourAet, PacsNode peer, std::string folder, int timeoutS);
+    /// title it answers to, `peer` the PACS whose AE title may call it. Once `expected`
+    /// images (0: unknown) have come and their association has ended, the thread ends.
+    StorageListener(int port, std::string ourAet, PacsNode peer, std::string folder, int timeoutS,
+                    int expected = 0);
     ~StorageListener();
     StorageListener(const StorageListener&) = delete;
     StorageListener& operator=(const StorageListener&) = delete;
@@ -46,6 +48,7 @@ private:
     PacsNode peer_;
     std::string folder_;
     int timeoutS_;
+    int expected_;
     T_ASC_Network* net_ = nullptr;
     std::atomic<bool> stopping_{false};
     std::thread thread_;
