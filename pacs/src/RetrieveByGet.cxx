@@ -80,6 +80,9 @@ RetrieveOutcome retrieveByGet(const PacsNode& pacs, const PacsClientOptions& opt
                                                    pacs, a.timeoutS());
                 if (!file.empty())
                     out.files.push_back(std::move(file));
+                if (expected > 0 && int(out.files.size()) > 2 * expected + 16)
+                    throw PacsError("PACS " + pacs.text() + " sent far more images than the " +
+                                    std::to_string(expected) + " it lists for the series");
             } catch (...) {
                 a.abort();
                 throw;

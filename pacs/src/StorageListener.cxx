@@ -147,6 +147,9 @@ void StorageListener::serve(T_ASC_Association* assoc) {
                     std::lock_guard<std::mutex> lock(mutex_);
                     files_.push_back(std::move(file));
                 }
+                if (expected_ > 0 && int(files().size()) > 2 * expected_ + 16)
+                    throw PacsError("the PACS sent far more images than the " +
+                                    std::to_string(expected_) + " it lists for the series");
             } catch (const std::exception& e) {
                 fail(e.what());
                 ASC_abortAssociation(assoc);
