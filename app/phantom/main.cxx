@@ -18,10 +18,11 @@
 namespace {
 
 /// The first line of the usage, quoted in one-line refusals.
-const char* const kShortUsage =
-    "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR] [--size full|medium|small] [--seed N]";
+const char* const kShortUsage = "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR "
+                                 "[--same-study-as DICOM]] [--size full|medium|small] [--seed N]";
 const char* const kUsage =
-    "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR] [--size full|medium|small] [--seed N]\n"
+    "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR [--same-study-as DICOM]]\n"
+    "                   [--size full|medium|small] [--seed N]\n"
     "                   [--submerged] [--kissing] [--stomach] [--oral-contrast] [--collapsed]\n"
     "                   [--tangled-sigmoid] [--rectal-tube] [--table] [--hard-cases]\n"
     "       wvc-phantom --colon-model SURFACE.vtk --spacing MM -o CT.nii.gz [--max-dim N]\n"
@@ -40,6 +41,7 @@ const char* const kUsage =
 struct Arguments {
     std::string output;
     std::string dicomFolder;
+    wvc::PhantomDicomOptions dicomOptions;
     wvc::PhantomOptions options;
     std::string colonModel;
     double spacingMm = 0;
@@ -95,6 +97,7 @@ Arguments parseArguments(int argc, char** argv) {
     wvc::cli::configure(app);
     app.add_option("-o,--output", a.output);
     app.add_option("--dicom", a.dicomFolder);
+    app.add_option("--same-study-as", a.dicomOptions.sameStudyAs);
     app.add_option("--size", size);
     app.add_option("--seed", seed);
     wvc::PhantomHardCases& h = a.options.hard;
@@ -130,6 +133,11 @@ Arguments parseArguments(int argc, char** argv) {
     parseModelOptions(a, spacing, maxDim);
     if (a.output.empty() && a.dicomFolder.empty())
         throw wvc::InputError(std::string("no output given (") + kShortUsage + ")");
+    if (!a.dicomOptions.sameStudyAs.empty() && a.dicomFolder.empty())
+        throw wvc::InputError(std::string("--same-study-as needs --dicom (") + kShortUsage + ")");
+    struct stat st;
+    if (!a.dicomOptions.sameStudyAs.empty() && ::stat(a.dicomOptions.sameStudyAs.c_str(), &st) != 0)
+        throw wvc::InputError("--same-study-as: " + a.dicomOptions.sameStudyAs + " does not exist");
     while (a.dicomFolder.size() > 1 && a.dicomFolder.back() == '/')
         a.dicomFolder.pop_back();
     return a;
@@ -207,7 +215,7 @@ int run(int argc, char** argv) {
     }
     if (!args.dicomFolder.empty()) {
         t0 = std::chrono::steady_clock::now();
-        wvc::writePhantomDicom(phantom, args.dicomFolder);
+        wvc::writePhantomDicom(phantom, args.dicomFolder, args.dicomOptions);
         const auto& t = phantom.truth;
         std::printf("wrote %s (DICOM CT series, %d slices of %dx%d at %.1fx%.1f mm, %.1f mm "
                     "apart, %.1f s)\n",

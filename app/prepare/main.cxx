@@ -1,14 +1,17 @@
 /// @file main.cxx
-/// @brief `wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series S]
-/// [--corrections FILE]`: prepares a CT colonography scan into a study folder and applies the
-/// radiologist's corrections (FILE, or the folder's own corrections.json when it is prepared
-/// again). Needs no display. One line per stage on stdout; any failure is one line on stderr
-/// and the exit code of its kind (2 input, 3 no colon, 4 io).
+/// @brief `wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series S] [--aet WVC]
+/// [--timeout S] [--corrections FILE]`: prepares a CT colonography scan into a study folder;
+/// INPUT may be dicom://AET@HOST:PORT/SERIES_UID, retrieved from the PACS into the local
+/// series cache first (pacs::resolveScanInput). Applies the radiologist's corrections (FILE,
+/// or the folder's own corrections.json when it is prepared again). Needs no display. One
+/// line per stage on stdout; any failure is one line on stderr and the exit code of its kind
+/// (2 input, 3 no colon, 4 io, 5 the PACS).
 
 #include "PrepareOptions.h"
 
 #include "wvc/core/Error.h"
 #include "wvc/corrections/CorrectionsApplier.h"
+#include "wvc/pacs/DicomUrl.h"
 #include "wvc/study/StudyFolder.h"
 #include "wvc/study/StudyPreparation.h"
 
@@ -45,9 +48,9 @@ bool sameFile(const std::string& a, const std::string& b) {
     return a == b;
 }
 
-/// True (after saying so) when the study folder already holds a valid study of this input,
-/// read into `existing`.
-bool reuseExisting(const wvc::PrepareOptions& a, wvc::Study& existing) {
+/// True (after saying so) when the study folder already holds a valid study of this input
+/// (`source`: the input as the study records it), read into `existing`.
+bool reuseExisting(const wvc::PrepareOptions& a, const std::string& source, wvc::Study& existing) {
     if (a.force || !wvc::StudyFolder::exists(a.studyDir))
         return false;
     try {
@@ -57,9 +60,9 @@ bool reuseExisting(const wvc::PrepareOptions& a, wvc::Study& existing) {
                   << "); preparing it again" << std::endl;
         return false;
     }
-    if (!sameFile(existing.info.source, a.input))
+    if (!sameFile(existing.info.source, source))
         throw wvc::InputError(a.studyDir + " holds a study of '" + existing.info.source +
-                              "', not of '" + a.input + "'; use --force to replace it");
+                              "', not of '" + source + "'; use --force to replace it");
     if (!a.series.empty()) { // the existing study may be of another series of this folder
         std::cout << "preparing series " << a.series << " of " << a.input << " again in "
                   << a.studyDir << std::endl;
@@ -111,7 +114,7 @@ int run(const wvc::PrepareOptions& a) {
     std::string correctionsFrom;
     const bool correct = correctionsToApply(a, corrections, correctionsFrom);
     wvc::Study existing;
-    if (reuseExisting(a, existing)) {
+    if (reuseExisting(a, wvc::pacs::scanSourceOf(a.input), existing)) {
         if (a.corrections.empty())
             return 0;
         applyCorrections(existing, corrections, correctionsFrom, a.stepMm);
@@ -121,6 +124,11 @@ int run(const wvc::PrepareOptions& a) {
         printSeconds(("study written to " + a.studyDir).c_str(), start);
         return 0;
     }
+    wvc::pacs::ScanInputOptions pacs;
+    pacs.callingAeTitle = a.aeTitle;
+    pacs.timeoutS = a.timeoutS;
+    pacs.report = [](const std::string& line) { std::cout << line << std::endl; };
+    const wvc::pacs::ScanInput scan = wvc::pacs::resolveScanInput(a.input, pacs);
     wvc::PreparationOptions options;
     options.stepMm = a.stepMm;
     options.dicomSeries = a.series;
@@ -130,7 +138,8 @@ int run(const wvc::PrepareOptions& a) {
         std::cout << "[" << r.index << "/" << r.count << "] " << r.stage << ": " << seconds << " s"
                   << (r.summary.empty() ? "" : ", ") << r.summary << std::endl;
     };
-    wvc::Study study = wvc::prepareStudy(a.input, options);
+    wvc::Study study = wvc::prepareStudy(scan.path, options);
+    study.info.source = scan.source;
     for (const std::string& note : study.info.notes) // what preparation decided, and why
         std::cout << "note: " << note << std::endl;
     if (correct)
