@@ -16,7 +16,7 @@ std::string errorOf(const std::vector<std::string>& args) {
 
 const std::string kUsage =
     "usage: wvc-prepare INPUT|dicom://AET@HOST:PORT/SERIES_UID -o STUDY_DIR [--force] "
-    "[--step-mm S] [--series NUMBER|UID|DESC] [--aet WVC] [--timeout S]";
+    "[--step-mm S] [--series NUMBER|UID|DESC] [--aet WVC] [--timeout S] [--corrections FILE]";
 
 TEST(PrepareOptions, EveryOptionIsParsed) {
     const PrepareOptions o = PrepareOptions::parse(

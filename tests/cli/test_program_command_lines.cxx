@@ -84,7 +84,7 @@ protected:
 TEST_F(ProgramCommandLines, Prepare) {
     const std::string usage =
         "usage: wvc-prepare INPUT|dicom://AET@HOST:PORT/SERIES_UID -o STUDY_DIR [--force] "
-        "[--step-mm S] [--series NUMBER|UID|DESC] [--aet WVC] [--timeout S]";
+        "[--step-mm S] [--series NUMBER|UID|DESC] [--aet WVC] [--timeout S] [--corrections FILE]";
     const ProgramRun r = run("wvc-prepare", "--help");
     EXPECT_EQ(r.exitCode, 0);
     EXPECT_EQ(r.out, usage + "\n");
