@@ -22,10 +22,12 @@ include(WvcTesting)
 
 # Libraries, lowest first. Who may use whom: docs/ARCHITECTURE.md.
 add_subdirectory(core)
+add_subdirectory(findings)
 add_subdirectory(study)
 add_subdirectory(phantom)
 add_subdirectory(remote)
 add_subdirectory(rendering)
+add_subdirectory(report)
 add_subdirectory(widgets)
 add_subdirectory(app)
 add_subdirectory(bench)

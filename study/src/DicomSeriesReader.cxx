@@ -1,5 +1,6 @@
 #include "DicomSeriesReader.h"
 
+#include "DicomSourceTags.h"
 #include "SliceStackResampler.h"
 #include "VolumeChecks.h"
 
@@ -267,6 +268,7 @@ void DicomSeriesReader::readHeader(vtkDICOMReader* reader) {
     checkSingleComponent(vtkImageData::GetNumberOfScalarComponents(info), name_);
     if (seriesUid_.empty())
         seriesUid_ = meta->Get(DC::SeriesInstanceUID).AsString();
+    dicom_ = readDicomSource(meta);
     int extent[6] = {0, -1, 0, -1, 0, -1};
     info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
     const std::array<int, 3> dims{extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
@@ -420,6 +422,7 @@ LoadedVolume DicomSeriesReader::toRectilinearVolume(SliceStack& stack, const Pro
     volume.description = "DICOM series " + (seriesUid_.empty() ? "in " + path_ : seriesUid_) +
                          " (CT, " + std::to_string(dims[2]) + " slices)";
     volume.notes = notes_;
+    volume.dicom = dicom_;
     if (geometry.evenlySpaced() && !geometry.tilted()) {
         volume.ct = stack.hu;
         volume.ct->SetOrigin(stack.positions.front().data());

@@ -54,6 +54,7 @@ private:
     VolumeReaderMessages& messages_;
     std::string wantedSeries_;
     std::string seriesUid_;
+    DicomSource dicom_; ///< the identifiers of the series' header
     std::vector<std::string> notes_;
     std::vector<HuRescale> rescale_; ///< per slice, in the reader's slice order
     std::vector<size_t> order_;      ///< sorted slice k = reader slice order_[k]

@@ -53,6 +53,41 @@ void makeDirectory(const std::string& dir) {
         throw IoError("cannot create the study folder " + dir + ": " + std::strerror(errno));
 }
 
+/// study.json "dicom": the source's identifiers, only for a study prepared from DICOM.
+const std::pair<const char*, std::string DicomSource::*> kDicomKeys[] = {
+    {"patient_name", &DicomSource::patientName},
+    {"patient_id", &DicomSource::patientId},
+    {"patient_birth_date", &DicomSource::patientBirthDate},
+    {"patient_sex", &DicomSource::patientSex},
+    {"study_instance_uid", &DicomSource::studyInstanceUid},
+    {"study_id", &DicomSource::studyId},
+    {"study_date", &DicomSource::studyDate},
+    {"study_time", &DicomSource::studyTime},
+    {"study_description", &DicomSource::studyDescription},
+    {"accession_number", &DicomSource::accessionNumber},
+    {"referring_physician", &DicomSource::referringPhysician},
+    {"series_instance_uid", &DicomSource::seriesInstanceUid},
+    {"series_number", &DicomSource::seriesNumber},
+    {"frame_of_reference_uid", &DicomSource::frameOfReferenceUid},
+    {"institution_name", &DicomSource::institutionName}};
+
+json dicomToJson(const DicomSource& d) {
+    json j = json::object();
+    for (const auto& [key, field] : kDicomKeys)
+        j[key] = d.*field;
+    return j;
+}
+
+DicomSource dicomFromJson(const json& j) {
+    DicomSource d;
+    if (!j.is_object())
+        return d;
+    for (const auto& [key, field] : kDicomKeys)
+        if (j.contains(key) && j[key].is_string())
+            d.*field = j[key].get<std::string>();
+    return d;
+}
+
 json infoToJson(const StudyInfo& info) {
     json j;
     j["format"] = "wvc-study";
@@ -75,6 +110,8 @@ json infoToJson(const StudyInfo& info) {
     j["timings_s"] = timings;
     j["source"] = info.source;
     j["notes"] = info.notes;
+    if (info.dicom.present())
+        j["dicom"] = dicomToJson(info.dicom);
     return j;
 }
 
@@ -140,6 +177,8 @@ StudyInfo infoFromJson(const json& j) {
         for (const auto& n : j["notes"])
             if (n.is_string())
                 info.notes.push_back(n.get<std::string>());
+    if (j.contains("dicom"))
+        info.dicom = dicomFromJson(j["dicom"]);
     return info;
 }
 
@@ -208,6 +247,15 @@ Study StudyFolder::read(const std::string& dir) {
         throw InputError("study files centerline.vtp and centerline.csv disagree (" +
                          std::to_string(s.centerline->GetNumberOfPoints()) + " vs " +
                          std::to_string(s.path.size()) + " points)");
+    return s;
+}
+
+Study StudyFolder::readSummary(const std::string& dir) {
+    Study s;
+    s.info = infoFromJson(readJson(join(dir, "study.json")));
+    if (!isFile(join(dir, "centerline.csv")))
+        throw InputError("study file centerline.csv is missing");
+    s.path = StudyCenterlineCsv::read(join(dir, "centerline.csv"), s.info);
     return s;
 }
 

@@ -105,6 +105,7 @@ Study prepareLoadedStudy(const LoadedVolume& volume, const PreparationOptions& o
     study.ct = volume.ct;
     study.info.axesLps = volume.axesLps;
     study.info.notes = volume.notes;
+    study.info.dicom = volume.dicom;
     fillGrid(study.info, volume.ct);
     // Loading happened before (prepareStudy) or elsewhere: only its time is recorded here.
     clock.end("load", volume.description, loadSeconds);

@@ -23,6 +23,31 @@ struct CenterlinePoint {
     double radiusMm = 0.0;         ///< distance to the lumen wall there
 };
 
+/// @brief The DICOM identifiers of the series a study was prepared from (study.json "dicom"),
+/// kept so that what wvc exports (reports, Secondary Capture images) joins the same patient
+/// and study in PACS. Every field as the source's header holds it, trimmed; all empty when
+/// the study was not prepared from DICOM.
+struct DicomSource {
+    std::string patientName;         ///< (0010,0010)
+    std::string patientId;           ///< (0010,0020)
+    std::string patientBirthDate;    ///< (0010,0030)
+    std::string patientSex;          ///< (0010,0040)
+    std::string studyInstanceUid;    ///< (0020,000D)
+    std::string studyId;             ///< (0020,0010)
+    std::string studyDate;           ///< (0008,0020)
+    std::string studyTime;           ///< (0008,0030)
+    std::string studyDescription;    ///< (0008,1030)
+    std::string accessionNumber;     ///< (0008,0050)
+    std::string referringPhysician;  ///< (0008,0090)
+    std::string seriesInstanceUid;   ///< (0020,000E) of the CT series read
+    std::string seriesNumber;        ///< (0020,0011)
+    std::string frameOfReferenceUid; ///< (0020,0052)
+    std::string institutionName;     ///< (0008,0080)
+    /// True when the study came from DICOM (it has a Study Instance UID).
+    bool present() const { return !studyInstanceUid.empty(); }
+    bool operator==(const DicomSource& o) const;
+};
+
 /// @brief Scalar facts of a study, mirrored in study.json.
 struct StudyInfo {
     std::array<int, 3> dims{};
@@ -39,6 +64,7 @@ struct StudyInfo {
     std::map<std::string, double> timingsS; ///< load, segment, distance, centerline, surface
     std::string source;                     ///< the input the study was prepared from
     std::vector<std::string> notes;         ///< what preparation decided (study.json "notes")
+    DicomSource dicom;                      ///< the source's identifiers (study.json "dicom")
 };
 
 /// @brief A prepared study. All volumes share one grid (the input's): world = origin +

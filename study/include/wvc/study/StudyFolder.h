@@ -31,6 +31,10 @@ public:
     /// header and rows. Throws InputError with one sentence naming the file and the fault.
     static Study read(const std::string& dir);
 
+    /// Only study.json and centerline.csv (info and path; no volumes, no meshes): for tools
+    /// that place findings along the centerline. Throws InputError as read() does.
+    static Study readSummary(const std::string& dir);
+
     /// True when `dir` holds a study.json of this format and version and every other study
     /// file is present (a cheap check; read() validates the content).
     static bool exists(const std::string& dir);

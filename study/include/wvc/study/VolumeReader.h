@@ -4,6 +4,7 @@
 /// Hounsfield units on the input's voxel grid.
 
 #include "wvc/core/Progress.h"
+#include "wvc/study/Study.h"
 
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
@@ -26,6 +27,8 @@ struct LoadedVolume {
     std::string description;
     /// What was done on the way, e.g. "resampled gantry tilt of 18.5 degrees".
     std::vector<std::string> notes;
+    /// The patient, study and series identifiers of a DICOM source (empty otherwise).
+    DicomSource dicom;
 };
 
 /// @brief Choices for readCtVolume.
