@@ -133,6 +133,17 @@ SlicePlane SliceViews::orthogonalPlane(SliceKind kind, const glm::dvec3& cameraM
     return p;
 }
 
+SlicePlane SliceViews::planeThrough(SliceKind kind, const glm::dvec3& centreMm, double fovMm,
+                                    int width, int height) const {
+    SlicePlane p = orthogonalPlane(kind, centreMm, width, height);
+    const glm::dvec3 extent = boundsMax_ - boundsMin_;
+    const double fov = std::clamp(fovMm, 1.0, std::max({extent.x, extent.y, extent.z}));
+    p.pixelMm = std::max(fov / std::max(p.width, p.height), 1e-3);
+    p.origin = centreMm - (0.5 * (p.width - 1) * p.pixelMm) * p.xAxis -
+               (0.5 * (p.height - 1) * p.pixelMm) * p.yAxis;
+    return p;
+}
+
 SlicePlane SliceViews::crossPlane(const glm::dvec3& cameraMm, const glm::dvec3& tangent,
                                   const glm::dvec3& viewDirection, const glm::dvec3& up, int width,
                                   int height) const {

@@ -136,6 +136,7 @@ ComposedFrame StudyFrameSource::renderTiles(const NavigationState& state, int wi
         const auto t1 = Clock::now();
         paste(frame.image, image, tile.rect);
         addSliceMarker(plane, pathPoint(study_, s.cameraIndex), tile, frame);
+        MarkOverlays::addToSlice(marks_, plane, tile.rect, frame.overlays);
         frame.composeMs += msSince(t1);
     }
     return frame;
@@ -177,10 +178,12 @@ void StudyFrameSource::renderSceneTiles(const NavigationState& state,
     if (endo) {
         paste(frame.image, endoImage, endo->rect);
         addEndoscopicCenterline(*endo, frame);
+        addEndoscopicMarks(*endo, frame);
     }
     if (over) {
         paste(frame.image, overImage, over->rect);
         addOverviewOverlays(*over, frame);
+        addOverviewMarks(*over, frame);
     }
     frame.composeMs += msSince(t1);
 }

@@ -12,6 +12,21 @@ if(TARGET wvc-phantom AND TARGET wvc-prepare)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/MakeSmallStudy.cmake)
   set_tests_properties(render_small_study_setup PROPERTIES FIXTURES_SETUP small_study
     LABELS "render;app" TIMEOUT 300)
+  # `medium_study`: the medium phantom (1.4 mm voxels, where its 6-10 mm polyps are resolved)
+  # for the 2D/3D correlation acceptance; `dicom_study`: the small phantom as a DICOM series,
+  # prepared from the folder (a study that remembers its source's identifiers).
+  add_test(NAME render_medium_study_setup
+    COMMAND ${CMAKE_COMMAND} -DPHANTOM=$<TARGET_FILE:wvc-phantom>
+      -DPREPARE=$<TARGET_FILE:wvc-prepare> -DDATA=${CMAKE_BINARY_DIR}/test-data -DSIZE=medium
+      -DNAME=medium -P ${CMAKE_CURRENT_SOURCE_DIR}/MakePhantomStudy.cmake)
+  set_tests_properties(render_medium_study_setup PROPERTIES FIXTURES_SETUP medium_study
+    LABELS "render;app" TIMEOUT 300)
+  add_test(NAME render_dicom_study_setup
+    COMMAND ${CMAKE_COMMAND} -DPHANTOM=$<TARGET_FILE:wvc-phantom>
+      -DPREPARE=$<TARGET_FILE:wvc-prepare> -DDATA=${CMAKE_BINARY_DIR}/test-data -DSIZE=small
+      -DNAME=dicom -DDICOM=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/MakePhantomStudy.cmake)
+  set_tests_properties(render_dicom_study_setup PROPERTIES FIXTURES_SETUP dicom_study
+    LABELS "render;app" TIMEOUT 300)
 endif()
 
 add_library(wvc_render_test_support STATIC RenderTestSupport.cxx SyntheticStudy.cxx)
@@ -21,9 +36,13 @@ target_link_libraries(wvc_render_test_support PUBLIC wvc_rendering wvc_study VTK
 set(render_tests test_render_geometry test_render_compose test_render_baselines)
 foreach(t IN LISTS render_tests)
   wvc_add_test(NAME ${t} LABEL render SOURCES ${t}.cxx
-    LIBS wvc_render_test_support GTest::gtest_main TIMEOUT 120)
+    LIBS wvc_render_test_support nlohmann_json::nlohmann_json GTest::gtest_main TIMEOUT 120)
   set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED small_study)
 endforeach()
+
+wvc_add_test(NAME test_render_picking LABEL render SOURCES test_render_picking.cxx
+  LIBS wvc_render_test_support nlohmann_json::nlohmann_json GTest::gtest_main TIMEOUT 120)
+set_tests_properties(test_render_picking PROPERTIES FIXTURES_REQUIRED medium_study)
 
 wvc_add_test(NAME test_overlay_painter LABEL unit SOURCES test_overlay_painter.cxx
   LIBS wvc_rendering GTest::gtest_main TIMEOUT 60)

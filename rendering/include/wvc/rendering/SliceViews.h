@@ -86,6 +86,10 @@ public:
     /// Plane of an axial, coronal or sagittal slice through `cameraMm`, `width` x `height`.
     SlicePlane orthogonalPlane(SliceKind kind, const glm::dvec3& cameraMm, int width,
                                int height) const;
+    /// Plane of an axial, coronal or sagittal slice centred on `centreMm` with a square field
+    /// of view of `fovMm` (clamped to the volume's largest extent): 2D/3D correlation.
+    SlicePlane planeThrough(SliceKind kind, const glm::dvec3& centreMm, double fovMm, int width,
+                            int height) const;
     /// Plane of the cross section at `cameraMm`, perpendicular to `tangent`, seen from the
     /// side `viewDirection` looks to, with image up along `up` (made orthogonal).
     SlicePlane crossPlane(const glm::dvec3& cameraMm, const glm::dvec3& tangent,

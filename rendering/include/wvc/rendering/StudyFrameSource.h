@@ -5,9 +5,11 @@
 
 #include "wvc/core/FrameSource.h"
 #include "wvc/rendering/EndoscopicScene.h"
+#include "wvc/rendering/SceneMarks.h"
 #include "wvc/rendering/SliceViews.h"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace wvc {
@@ -45,6 +47,23 @@ public:
     /// One view alone as a `width` x `height` image (snapshots); overlays in its pixels.
     ComposedFrame renderView(const NavigationState& state, ViewType view, int width, int height);
 
+    /// Finding markers and rulers drawn as overlay vectors in every view of every frame
+    /// (MarkOverlays); the focus point is not drawn here (each viewer has its own slices).
+    void setMarks(const SceneMarks& marks);
+    const SceneMarks& marks() const { return marks_; }
+    /// The wall point under `pixel` (tile pixels, y down) of the endoscopic view for `state`
+    /// rendered at `width` x `height`: the depth the mapper wrote there (its first opaque
+    /// sample) unprojected, then moved along the ray to where the study's CT crosses half way
+    /// from the gas before it to the tissue behind it (within 4 mm before, 3 mm after); for
+    /// VTK's stock mapper, the first non-lumen voxel along the ray.
+    /// Nothing where the ray meets no wall before the far plane.
+    std::optional<glm::dvec3> pickWall(const NavigationState& state, int width, int height,
+                                       const glm::dvec2& pixel);
+    /// An axial, coronal or sagittal slice centred on `centreMm` (SliceViews::planeThrough)
+    /// with the marks and the focus crosshair as overlays, `side` x `side` (reports).
+    ComposedFrame renderSliceThrough(SliceKind kind, const glm::dvec3& centreMm, double fovMm,
+                                     int side, const SceneMarks& marks);
+
     /// Distance-field skipping of the endoscopic mapper (on by default).
     void setSkipping(bool on);
     /// Window/level of the four slices (colon W1500/L-600 by default).
@@ -69,6 +88,8 @@ private:
     void addOverviewOverlays(const Tile& tile, ComposedFrame& frame) const;
     void addSliceMarker(const SlicePlane& plane, const glm::dvec3& cameraMm, const Tile& tile,
                         ComposedFrame& frame) const;
+    void addEndoscopicMarks(const Tile& tile, ComposedFrame& frame);
+    void addOverviewMarks(const Tile& tile, ComposedFrame& frame) const;
 
     const Study& study_;
     EndoscopicCamera camera_;
@@ -76,6 +97,7 @@ private:
     std::unique_ptr<EndoscopicScene> endoscopic_;
     std::unique_ptr<OverviewScene> overview_;
     std::unique_ptr<ViewCanvas> canvas_;
+    SceneMarks marks_;
 };
 
 } // namespace wvc
