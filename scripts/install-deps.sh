@@ -10,6 +10,7 @@ packages=(
   xvfb xauth mesa-utils libgl1-mesa-dri
   clang clang-format libclang-rt-14-dev
   imagemagick python3 python3-pil
+  poppler-utils dicom3tools
 )
 missing=()
 for p in "${packages[@]}"; do
