@@ -1,4 +1,5 @@
 // wvc-server: serves a prepared study to handheld/headless clients (docs/PROTOCOL.md).
+#include "ServerFindings.h"
 #include "ServerOptions.h"
 
 #include "wvc/core/Error.h"
@@ -77,14 +78,19 @@ int run(int argc, char** argv) {
     // The OpenGL context is created, used and destroyed on the render thread only. One probe
     // frame there makes a server that cannot render (no display, no OpenGL 3.2) fail at start
     // with one line, rather than answer every viewer's command with an error.
-    wvc::RenderWorker worker([&study] {
+    wvc::ServerFindings findings(options.studyDir, study);
+    wvc::RenderWorker worker([&study, &findings] {
         auto source = std::make_unique<wvc::StudyFrameSource>(study);
+        source->setMarks(findings.marks());
         source->render(wvc::NavigationState{}, wvc::FrameSize::Half, wvc::ViewType::Endoscopic);
         return source;
     });
+    findings.attach(worker);
     int code = 0;
     {
-        wvc::StreamServer server(configFor(options, study), worker);
+        wvc::ServerConfig config = configFor(options, study);
+        config.onBookmark = [&findings](const wvc::ViewerBookmark& b) { findings.add(b); };
+        wvc::StreamServer server(config, worker);
         server.start();
         quitOnSignals(app);
         std::cout << server.readyLine() << std::endl;

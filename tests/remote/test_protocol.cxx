@@ -130,7 +130,8 @@ TEST(Protocol, EveryCommandKindRoundTrips) {
         Command c;
         c.kind = static_cast<CommandKind>(k);
         c.seq = 1000u + k;
-        commands.push_back(c);
+        if (std::string(commandKindName(c.kind)) != "unknown") // a number kept for another use
+            commands.push_back(c);
     }
     commands[0].direction = -1;
     commands[0].seriesLength = 10;
@@ -147,6 +148,9 @@ TEST(Protocol, EveryCommandKindRoundTrips) {
     commands[9].seriesLength = 30;
     commands[10].codec = 4;
     commands[10].quality = 12;
+    ASSERT_EQ(commands.back().kind, CommandKind::Bookmark);
+    commands.back().frameIndex = 4242;
+    commands.back().note = "flat lesion? \xc3\xa9";
     for (const Command& c : commands) {
         SCOPED_TRACE(commandKindName(c.kind));
         EXPECT_EQ(std::get<Command>(roundTrip(c, Sender::Client)), c);
@@ -292,4 +296,5 @@ TEST(Protocol, NamesAndIds) {
     EXPECT_EQ(parseFrameSizeMode("auto"), FrameSizeMode::Auto);
     EXPECT_STREQ(messageTypeName(7), "frame");
     EXPECT_STREQ(commandKindName(CommandKind::Goodbye), "goodbye");
+    EXPECT_STREQ(commandKindName(CommandKind::Bookmark), "bookmark");
 }

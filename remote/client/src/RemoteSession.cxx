@@ -114,6 +114,17 @@ void RemoteSession::pause() {
         emit playStopped();
 }
 
+bool RemoteSession::bookmark(const QString& note) {
+    const DecodedFramePtr onScreen = display_->current();
+    if (!onScreen)
+        return false;
+    Command c;
+    c.kind = CommandKind::Bookmark;
+    c.frameIndex = onScreen->info.frameIndex;
+    c.note = note.left(200).toStdString();
+    return sendCommand(c) != 0;
+}
+
 void RemoteSession::step(int cameraIndex) {
     Command c;
     c.kind = CommandKind::Step;

@@ -74,6 +74,8 @@ std::string commandProblem(const Command& c) {
     case CommandKind::Refresh:
     case CommandKind::Goodbye:
         return {};
+    case CommandKind::Bookmark:
+        return c.note.size() <= kMaxTextBytes ? "" : "bookmark note longer than 1024 bytes";
     }
     return "unknown command kind";
 }

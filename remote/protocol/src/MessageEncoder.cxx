@@ -104,6 +104,10 @@ void writeCommandFields(ByteWriter& w, const Command& c) {
     case CommandKind::Refresh:
     case CommandKind::Goodbye:
         break;
+    case CommandKind::Bookmark:
+        w.u32(c.frameIndex);
+        w.string(c.note, kMaxTextBytes);
+        break;
     }
 }
 

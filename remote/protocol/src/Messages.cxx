@@ -7,8 +7,9 @@ namespace wvc::protocol {
 
 namespace {
 constexpr std::array<const char*, kLastCommandKind> kCommandNames = {
-    "play",      "pause",      "step",          "direction", "flip",    "main-view", "rotate-drag",
-    "zoom-drag", "frame-size", "series-length", "codec",     "refresh", "goodbye"};
+    "play",      "pause",       "step",      "direction",  "flip",
+    "main-view", "rotate-drag", "zoom-drag", "frame-size", "series-length",
+    "codec",     "refresh",     "goodbye",   "unknown",    "bookmark"};
 } // namespace
 
 const char* commandKindName(CommandKind k) {
@@ -45,9 +46,10 @@ bool CommandWelcome::operator==(const CommandWelcome& o) const {
 
 bool Command::operator==(const Command& o) const {
     return std::tie(kind, seq, direction, seriesLength, frameIndex, cameraIndex, mainView, sizeMode,
-                    codec, quality, pen, penUp, intermediate) ==
-           std::tie(o.kind, o.seq, o.direction, o.seriesLength, o.frameIndex, o.cameraIndex,
-                    o.mainView, o.sizeMode, o.codec, o.quality, o.pen, o.penUp, o.intermediate);
+                    codec, quality, pen, penUp, intermediate,
+                    note) == std::tie(o.kind, o.seq, o.direction, o.seriesLength, o.frameIndex,
+                                      o.cameraIndex, o.mainView, o.sizeMode, o.codec, o.quality,
+                                      o.pen, o.penUp, o.intermediate, o.note);
 }
 
 bool Frame::operator==(const Frame& o) const {

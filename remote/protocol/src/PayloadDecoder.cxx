@@ -129,6 +129,10 @@ void readCommandFields(ByteReader& r, Command& c) {
     case CommandKind::Refresh:
     case CommandKind::Goodbye:
         break;
+    case CommandKind::Bookmark:
+        c.frameIndex = r.u32();
+        c.note = r.string(kMaxTextBytes, "bookmark note");
+        break;
     }
 }
 

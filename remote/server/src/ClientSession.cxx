@@ -6,6 +6,7 @@ ClientSession::ClientSession(std::uint32_t id, const protocol::Secret& secret,
                              SessionSettings settings, NavigationState start,
                              const ServerLimits& limits)
     : id_(id), secret_(secret), limits_(limits) {
+    state_.clientId = id;
     state_.settings = settings;
     state_.planned = start;
     state_.lastRendered = HistoryEntry{start, state_.plannedStateId};

@@ -45,6 +45,7 @@ struct HistoryEntry {
 
 /// @brief The mutable part of a session (guarded by ClientSession::mutex).
 struct SessionState {
+    std::uint32_t clientId = 0; ///< the session's id (for what it hands on, e.g. bookmarks)
     SessionSettings settings;
     NavigationState planned;          ///< state after the last planned frame
     std::uint32_t plannedStateId = 1; ///< id of `planned`

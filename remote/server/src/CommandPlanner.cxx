@@ -189,6 +189,19 @@ void CommandPlanner::planStill(SessionState& s, const Command& c) const {
     pushDone(s, c, CommandStatus::Ok);
 }
 
+void CommandPlanner::planBookmark(SessionState& s, const Command& c) const {
+    const auto it = s.history.find(c.frameIndex);
+    ViewerBookmark bookmark;
+    bookmark.clientId = s.clientId;
+    bookmark.frameIndex = c.frameIndex;
+    bookmark.exact = it != s.history.end();
+    bookmark.state = bookmark.exact ? it->second.state : s.lastRendered.state;
+    bookmark.note = c.note;
+    if (onBookmark_)
+        onBookmark_(bookmark);
+    pushDone(s, c, bookmark.exact ? CommandStatus::Ok : CommandStatus::Rejected);
+}
+
 bool CommandPlanner::applySetting(SessionState& s, const Command& c) const {
     switch (c.kind) {
     case CommandKind::Direction:
@@ -230,6 +243,9 @@ void CommandPlanner::plan(SessionState& s, const Command& c) const {
         return;
     case CommandKind::Goodbye:
         pushDone(s, c, CommandStatus::Ok);
+        return;
+    case CommandKind::Bookmark:
+        planBookmark(s, c);
         return;
     default:
         if (applySetting(s, c))

@@ -6,14 +6,20 @@
 
 #include "ClientSession.h"
 
+#include "wvc/server/ViewerBookmark.h"
+
+#include <functional>
+
 namespace wvc {
 
 /// @brief Plans the frames and results of commands for one session.
 class CommandPlanner {
 public:
     /// Plays and the end-of-path flag move between `stops`; a Step command's index is kept.
-    CommandPlanner(CenterlineStops stops, int maxPendingFrames)
-        : stops_(std::move(stops)), maxPendingFrames_(maxPendingFrames) {}
+    CommandPlanner(CenterlineStops stops, int maxPendingFrames,
+                   std::function<void(const ViewerBookmark&)> onBookmark = {})
+        : stops_(std::move(stops)), maxPendingFrames_(maxPendingFrames),
+          onBookmark_(std::move(onBookmark)) {}
 
     /// Appends the jobs of `command` to `s.jobs` and updates the planned state/settings.
     void plan(SessionState& s, const protocol::Command& command) const;
@@ -23,6 +29,7 @@ private:
     void planPause(SessionState& s, const protocol::Command& c) const;
     void planDrag(SessionState& s, const protocol::Command& c) const;
     void planStill(SessionState& s, const protocol::Command& c) const;
+    void planBookmark(SessionState& s, const protocol::Command& c) const;
     bool applySetting(SessionState& s, const protocol::Command& c) const;
     bool reserveFrames(SessionState& s, const protocol::Command& c, std::size_t count) const;
 
@@ -38,6 +45,7 @@ private:
 
     CenterlineStops stops_;
     int maxPendingFrames_;
+    std::function<void(const ViewerBookmark&)> onBookmark_;
 };
 
 } // namespace wvc

@@ -5,8 +5,10 @@
 namespace wvc {
 
 CommandProcessor::CommandProcessor(CenterlineStops stops, int maxPendingFrames,
-                                   std::shared_ptr<RenderScheduler> scheduler)
-    : planner_(std::move(stops), maxPendingFrames), scheduler_(std::move(scheduler)) {
+                                   std::shared_ptr<RenderScheduler> scheduler,
+                                   std::function<void(const ViewerBookmark&)> onBookmark)
+    : planner_(std::move(stops), maxPendingFrames, std::move(onBookmark)),
+      scheduler_(std::move(scheduler)) {
     thread_.setObjectName("wvc-commands");
     anchor_ = new QObject;
     anchor_->moveToThread(&thread_);

@@ -50,7 +50,7 @@ StreamServerCore::StreamServerCore(ServerConfig config, RenderWorker& worker, QO
                 target, [this, id, bytes] { deliver(id, *bytes); }, Qt::QueuedConnection);
         });
     commands_ = std::make_unique<CommandProcessor>(worker_.stops(), config_.limits.maxPendingFrames,
-                                                   scheduler_);
+                                                   scheduler_, config_.onBookmark);
     QObject::connect(listener_.get(), &QTcpServer::newConnection, owner_,
                      [this] { acceptPending(); });
 }

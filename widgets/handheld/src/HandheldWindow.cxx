@@ -4,6 +4,7 @@
 #include "wvc/codecs/ImageQuality.h"
 #include "wvc/widgets/ControlPanel.h"
 #include "wvc/widgets/FrameView.h"
+#include "wvc/widgets/HandheldBookmarks.h"
 #include "wvc/widgets/QtImageConversion.h"
 
 #include <QContextMenuEvent>
@@ -24,7 +25,8 @@ constexpr int kMaxReconnectTries = 30;
 
 HandheldWindow::HandheldWindow(Screen screen, QWidget* parent)
     : QWidget(parent), screen_(screen), view_(new FrameView(this)), panel_(new ControlPanel(this)),
-      dragTimer_(new QTimer(this)), reconnectTimer_(new QTimer(this)) {
+      bookmarks_(new HandheldBookmarks(this, panel_)), dragTimer_(new QTimer(this)),
+      reconnectTimer_(new QTimer(this)) {
     setWindowTitle(tr("wvc handheld"));
     auto* column = new QVBoxLayout(this);
     column->setContentsMargins(0, 0, 0, 0);
@@ -68,6 +70,7 @@ void HandheldWindow::connectTo(const ViewerSettings& settings) {
 }
 
 void HandheldWindow::wireSession() {
+    bookmarks_->setSession(session_);
     connect(session_, &RemoteSession::ready, this, &HandheldWindow::onReady);
     connect(session_, &RemoteSession::frameShown, this, &HandheldWindow::onFrame);
     connect(session_, &RemoteSession::failed, this, &HandheldWindow::onFailed);
@@ -231,6 +234,7 @@ void HandheldWindow::contextMenuEvent(QContextMenuEvent* event) {
     q->setCheckable(true);
     q->setChecked(rgb565_);
     connect(q, &QAction::toggled, this, &HandheldWindow::setRgb565);
+    menu.addAction(bookmarks_->action());
     menu.exec(event->globalPos());
 }
 

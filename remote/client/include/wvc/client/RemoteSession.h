@@ -50,6 +50,9 @@ public:
     void setSeriesLength(int length);
     void setCodec(CodecId codec, int quality);
     void refresh();
+    /// Flags the frame on screen as a view to review (Bookmark; the workstation lists it);
+    /// false when no frame is on screen yet. commandFinished() brings the server's answer.
+    bool bookmark(const QString& note = QString());
     /// Says goodbye and closes; closed() follows.
     void goodbye();
 

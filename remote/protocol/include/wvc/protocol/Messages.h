@@ -77,10 +77,14 @@ enum class CommandKind : std::uint8_t {
     SeriesLength = 10, ///< set the default series length; no frame
     Codec = 11,        ///< set codec and quality; no frame
     Refresh = 12,      ///< render the current state once (the first rendering request)
-    Goodbye = 13       ///< the client leaves; the server closes both channels
+    Goodbye = 13,      ///< the client leaves; the server closes both channels
+    /// the frame on screen (frameIndex) is a view to review: the server hands its state to the
+    /// reader's findings list (a bookmark); no frame. Kind 14 is kept for the reading's
+    /// next-missed-region command (issue 13).
+    Bookmark = 15
 };
 constexpr std::uint8_t kFirstCommandKind = 1;
-constexpr std::uint8_t kLastCommandKind = 13;
+constexpr std::uint8_t kLastCommandKind = 15;
 const char* commandKindName(CommandKind k); ///< "play", "pause", ...
 
 /// @brief A pen position in full-frame pixels.
@@ -97,7 +101,7 @@ struct Command {
     std::uint32_t seq = 0;                        ///< client sequence number, echoed in frames/done
     std::int8_t direction = 0;                    ///< Play: +1/-1, 0 keeps; Direction: +1/-1
     std::uint16_t seriesLength = 0;               ///< Play: 0 = session's; SeriesLength: 1..64
-    std::uint32_t frameIndex = 0;                 ///< Pause
+    std::uint32_t frameIndex = 0;                 ///< Pause, Bookmark
     std::int32_t cameraIndex = 0;                 ///< Step
     ViewType mainView = ViewType::Endoscopic;     ///< MainView
     FrameSizeMode sizeMode = FrameSizeMode::Auto; ///< FrameSize
@@ -108,6 +112,7 @@ struct Command {
     /// drags: intermediate positions between pen events (paper section 5); false renders
     /// one frame per pen position after the first (the paper's baseline)
     bool intermediate = true;
+    std::string note; ///< Bookmark: the viewer's words, <= kMaxTextBytes (may be empty)
     bool operator==(const Command& o) const;
 };
 

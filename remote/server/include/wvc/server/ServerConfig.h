@@ -3,6 +3,8 @@
 /// @brief Everything a StreamServer is started with: address, token, TLS files, the study's
 /// summary sent in Welcome, and the hard limits that keep hostile clients bounded.
 
+#include "wvc/server/ViewerBookmark.h"
+
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -56,6 +58,9 @@ struct ServerConfig {
     ViewerDefaults viewerDefaults; ///< empty: every viewer's Hello decides
     /// One line per event (connections, refusals with reasons, closes). Default: stderr.
     std::function<void(const std::string&)> log;
+    /// A viewer's bookmark (docs/PROTOCOL.md, Bookmark), called on the server's command
+    /// thread in the order they arrive; none: bookmarks are acknowledged and dropped.
+    std::function<void(const ViewerBookmark&)> onBookmark;
 };
 
 } // namespace wvc

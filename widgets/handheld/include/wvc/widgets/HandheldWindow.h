@@ -17,6 +17,7 @@ class QTimer;
 namespace wvc {
 
 class ControlPanel;
+class HandheldBookmarks;
 class FrameView;
 class RemoteSession;
 
@@ -37,6 +38,7 @@ public:
     bool rgb565() const { return rgb565_; }
     FrameView* frameView() const { return view_; }
     ControlPanel* controlPanel() const { return panel_; }
+    HandheldBookmarks* bookmarks() const { return bookmarks_; }
     RemoteSession* session() const { return session_; }
     /// What the window shows as its error or status message (empty when none).
     QString message() const { return message_; }
@@ -67,6 +69,7 @@ private:
     RemoteSession* session_ = nullptr;
     FrameView* view_;
     ControlPanel* panel_;
+    HandheldBookmarks* bookmarks_; ///< "Bookmark this view" (context menu, key B)
     QTimer* dragTimer_;
     QTimer* reconnectTimer_;
     QVector<QPointF> dragPoints_;
