@@ -123,8 +123,9 @@ void MarkOverlays::addToSlice(const SceneMarks& marks, const SlicePlane& plane,
             marker(OverlayMarker::Shape::Cross, SceneMarkColors::kRuler, tile, b, kMinMarkerPx));
         out.polylines.push_back(stroke(SceneMarkColors::kRuler, tile, 1.5f,
                                        {{float(a.x), float(a.y)}, {float(b.x), float(b.y)}}));
-        addText(lengthText(ruler.lengthMm()), float(std::max(a.x, b.x) + 4),
-                float(0.5 * (a.y + b.y)), textPx, SceneMarkColors::kRuler, tile, out);
+        const glm::dvec2& end = a.x > b.x ? a : b; // beside an end: a marker may sit mid-way
+        addText(lengthText(ruler.lengthMm()), float(end.x + 6), float(end.y - 0.5 * textPx), textPx,
+                SceneMarkColors::kRuler, tile, out);
     }
     if (marks.focusMm) {
         const glm::dvec2 f = inTile(plane.toPixel(*marks.focusMm), tile);
@@ -146,7 +147,7 @@ void MarkOverlays::addToView(const SceneMarks& marks, const Projector& project,
     const float textPx = std::max(8.0f, tile.width / 24.0f);
     for (const SceneMark& m : marks.marks) {
         const auto p = project(m.positionMm);
-        if (!p || !visible(m.positionMm))
+        if (!p || !visible(m))
             continue;
         const glm::dvec2 at = inTile(*p, tile);
         const OverlayColor c = m.selected ? SceneMarkColors::kSelected : SceneMarkColors::kFinding;
@@ -171,8 +172,9 @@ void MarkOverlays::addToView(const SceneMarks& marks, const Projector& project,
             marker(OverlayMarker::Shape::Cross, SceneMarkColors::kRuler, tile, pb, kMinMarkerPx));
         out.polylines.push_back(stroke(SceneMarkColors::kRuler, tile, 2.0f,
                                        {{float(pa.x), float(pa.y)}, {float(pb.x), float(pb.y)}}));
-        addText(lengthText(ruler.lengthMm()), float(std::max(pa.x, pb.x) + 4),
-                float(0.5 * (pa.y + pb.y)), textPx, SceneMarkColors::kRuler, tile, out);
+        const glm::dvec2& end = pa.x > pb.x ? pa : pb; // beside an end: not over the marker
+        addText(lengthText(ruler.lengthMm()), float(end.x + 6), float(end.y - 0.5 * textPx), textPx,
+                SceneMarkColors::kRuler, tile, out);
     }
 }
 

@@ -28,8 +28,14 @@ glm::dvec3 orthogonalUnit(const glm::dvec3& v, const glm::dvec3& n, const glm::d
 } // namespace
 
 WindowLevel windowLevelOf(WindowLevelPreset preset) {
-    return preset == WindowLevelPreset::Abdomen ? WindowLevel{400.0, 40.0}
-                                                : WindowLevel{1500.0, -600.0};
+    switch (preset) {
+    case WindowLevelPreset::Abdomen:
+        return {400.0, 40.0};
+    case WindowLevelPreset::Bone:
+        return {2000.0, 500.0};
+    default:
+        return {1500.0, -600.0};
+    }
 }
 
 glm::dvec3 SlicePlane::normal() const {

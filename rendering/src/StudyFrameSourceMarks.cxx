@@ -158,14 +158,12 @@ void StudyFrameSource::addEndoscopicMarks(const Tile& tile, ComposedFrame& frame
             return std::nullopt;
         return projectWith(cam, w, h, p);
     };
-    const auto visible = [&](const glm::dvec3& p) {
+    const auto visible = [&](const SceneMark& m) {
+        const glm::dvec3& p = m.positionMm;
         const auto px = projectWith(cam, w, h, p);
         if (!px || px->x < 0 || px->y < 0 || px->x >= w || px->y >= h)
             return false;
-        double radius = 0.0;
-        for (const SceneMark& m : marks_.marks)
-            if (m.positionMm == p)
-                radius = m.radiusMm;
+        const double radius = m.radiusMm;
         const double along = glm::dot(p - eye, dir);
         if (depths.empty()) { // the stock mapper writes no depth: the lumen mask decides
             const double len = glm::length(p - eye);
@@ -189,7 +187,7 @@ void StudyFrameSource::addOverviewMarks(const Tile& tile, ComposedFrame& frame) 
         return overview_->project(p, w, h);
     };
     MarkOverlays::addToView(
-        marks_, project, [](const glm::dvec3&) { return true; }, tile.rect, frame.overlays);
+        marks_, project, [](const SceneMark&) { return true; }, tile.rect, frame.overlays);
 }
 
 std::optional<glm::dvec3> StudyFrameSource::pickWall(const NavigationState& state, int width,

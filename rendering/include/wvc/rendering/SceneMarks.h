@@ -61,8 +61,9 @@ public:
 
     /// Tile pixels (y down) of a world point, or nothing when it is behind the camera.
     using Projector = std::function<std::optional<glm::dvec2>(const glm::dvec3&)>;
-    /// Whether a world point is not hidden by the wall (always true for the overview).
-    using Visibility = std::function<bool(const glm::dvec3&)>;
+    /// Whether a marker is not hidden by the wall (always true for the overview): a marker
+    /// inside a polyp (at its centre) counts as visible when its surface is.
+    using Visibility = std::function<bool(const SceneMark&)>;
     /// A perspective view (endoscopic or overview): visible markers as circles with their
     /// number, rulers as lines on top (a ruler is read, not hidden) with their length.
     static void addToView(const SceneMarks& marks, const Projector& project,

@@ -38,15 +38,16 @@ namespace wvc {
 /// @brief Which slice.
 enum class SliceKind { Axial = 0, Coronal = 1, Sagittal = 2, Cross = 3 };
 
-/// @brief Window/level presets: abdomen (soft tissue) and colon (air/wall, lung-like).
-enum class WindowLevelPreset { Abdomen, Colon };
+/// @brief Window/level presets: abdomen (soft tissue), colon (the lung window of 2D colon
+/// reading: air against wall) and bone.
+enum class WindowLevelPreset { Abdomen, Colon, Bone };
 
 /// @brief Window width and centre in Hounsfield units.
 struct WindowLevel {
     double window = 1500.0;
     double level = -600.0;
 };
-/// Abdomen W400/L40, colon W1500/L-600.
+/// Abdomen W400/L40, colon (lung window) W1500/L-600, bone W2000/L500.
 WindowLevel windowLevelOf(WindowLevelPreset preset);
 
 /// @brief The sampling grid of one slice image: world position of the centre of the
