@@ -12,3 +12,10 @@ endif()
 if(TARGET wvc-phantom) # the DICOM folder a new user opens first
   add_dependencies(test_workstation wvc-phantom)
 endif()
+wvc_add_test(NAME test_workstation_findings LABEL app SOURCES test_workstation_findings.cxx
+  LIBS wvc_widgets_workstation wvc_client Qt5::Test TIMEOUT 300
+  ARGS ${CMAKE_BINARY_DIR}/test-data/medium-study)
+set_tests_properties(test_workstation_findings PROPERTIES FIXTURES_REQUIRED medium_study)
+if(TARGET wvc-findings)
+  add_dependencies(test_workstation_findings wvc-findings)
+endif()

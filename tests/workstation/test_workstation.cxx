@@ -38,6 +38,8 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 
 using namespace wvc;
@@ -237,22 +239,27 @@ private slots:
                  qPrintable(QString("jumped to %1, %2 px from the click").arg(jumped).arg(d)));
     }
 
-    void clickingASliceJumpsToTheNearestPosition() {
-        window_->navigation()->jumpTo(5);
+    void clickingASliceTurnsTheCameraToThePoint() {
+        // 2D -> 3D: a click on a slice moves the camera to the nearest centerline position and
+        // turns it to face the clicked point.
+        window_->navigation()->jumpTo(60);
         auto* axial = window_->sliceWidget(SliceKind::Axial);
-        const SlicePlane& plane = window_->views()->lastPlane(SliceKind::Axial);
-        const auto& p = window_->views()->study().path[5].xyzMm;
-        const glm::dvec2 px = plane.toPixel(glm::dvec3(p[0], p[1], p[2]));
-        const double s =
-            std::min(axial->width() / double(plane.width), axial->height() / double(plane.height));
-        const QPoint widgetPos(std::lround((axial->width() - plane.width * s) / 2 + px.x * s),
-                               std::lround((axial->height() - plane.height * s) / 2 + px.y * s));
-        window_->navigation()->jumpTo(40);
-        QTest::mouseClick(axial, Qt::LeftButton, {}, widgetPos);
-        // The click lies on position 5 in the axial plane through position 40's height,
-        // so the nearest camera is within a few positions of 5 or on that plane.
-        const int jumped = window_->navigation()->state().cameraIndex;
-        QVERIFY(jumped != 40);
+        const SlicePlane plane = window_->views()->lastPlane(SliceKind::Axial);
+        const auto& p = window_->views()->study().path[60].xyzMm;
+        const glm::dvec2 px = plane.toPixel(glm::dvec3(p[0], p[1], p[2])) + glm::dvec2(6.0, 3.0);
+        const QPointF widgetPos = axial->toWidgetPos(QPointF(px.x, px.y));
+        window_->navigation()->jumpTo(10);
+        QTest::mouseClick(axial, Qt::LeftButton, {}, widgetPos.toPoint());
+        const QPointF clicked = axial->toImagePixel(widgetPos.toPoint());
+        const glm::dvec3 target =
+            window_->views()->lastPlane(SliceKind::Axial).toWorld({clicked.x(), clicked.y()});
+        const NavigationState& s = window_->navigation()->state();
+        QCOMPARE(s.cameraIndex, window_->views()->nearestCamera(target));
+        const CameraPose pose = window_->views()->endoscopic().pose(s);
+        const double facing =
+            glm::dot(glm::normalize(pose.focal - pose.eye), glm::normalize(target - pose.eye));
+        QVERIFY2(facing > 0.995 || std::abs(s.pitchDeg) >= kMaxPitchDeg - 1e-3,
+                 qPrintable(QString("view %1 off the point").arg(facing)));
     }
 
     void exportsSnapshotAndSequenceAtomically() {

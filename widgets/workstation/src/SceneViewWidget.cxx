@@ -60,6 +60,8 @@ void SceneViewWidget::mouseMoveEvent(QMouseEvent* event) {
 void SceneViewWidget::mouseReleaseEvent(QMouseEvent* event) {
     if (pressed_ && !moved_ && event->button() == Qt::LeftButton)
         emit clicked(event->pos());
+    else if (pressed_ && !moved_ && event->button() == Qt::RightButton)
+        emit contextClicked(event->pos());
     pressed_ = false;
 }
 

@@ -16,6 +16,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMetaObject>
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
@@ -237,6 +238,10 @@ QString ServePanel::startServing() {
     }
     config.study.centerlineLengthMm = static_cast<float>(study.info.centerlineLengthMm);
     config.viewerDefaults = viewerDefaults();
+    config.onBookmark = [this](const ViewerBookmark& b) { // the command thread
+        QMetaObject::invokeMethod(
+            this, [this, b] { emit viewerBookmarked(b); }, Qt::QueuedConnection);
+    };
     try {
         worker_ = std::make_unique<RenderWorker>(
             window_, [source] { return std::make_unique<BorrowedFrameSource>(*source); });

@@ -1,9 +1,11 @@
 #include "wvc/workstation/SliceImageWidget.h"
 
 #include "wvc/rendering/NavigationMarkColors.h"
+#include "wvc/widgets/QtOverlayPainter.h"
 
 #include <QMouseEvent>
 #include <QPainter>
+#include <QWheelEvent>
 
 #include <algorithm>
 
@@ -14,12 +16,33 @@ SliceImageWidget::SliceImageWidget(const QString& title, QWidget* parent)
     setAttribute(Qt::WA_OpaquePaintEvent);
     setMinimumSize(128, 128);
     setCursor(Qt::CrossCursor);
-    setToolTip(tr("%1: click to jump to the nearest centerline position").arg(title));
+    setToolTip(tr("%1: click to look at the point from the nearest centerline position, drag "
+                  "for window/level, wheel to scroll")
+                   .arg(title));
 }
 
 void SliceImageWidget::showSlice(const QImage& image, const QPointF& markerPixel) {
     image_ = image;
     marker_ = markerPixel;
+    update();
+}
+
+void SliceImageWidget::setMarks(const OverlayList& marks) {
+    marks_ = marks;
+    update();
+}
+
+void SliceImageWidget::setOrientationLetters(const QString& left, const QString& right,
+                                             const QString& top, const QString& bottom) {
+    letters_[0] = left;
+    letters_[1] = right;
+    letters_[2] = top;
+    letters_[3] = bottom;
+    update();
+}
+
+void SliceImageWidget::setCaption(const QString& caption) {
+    caption_ = caption;
     update();
 }
 
@@ -39,6 +62,24 @@ QPointF SliceImageWidget::toImagePixel(const QPointF& widgetPos) const {
     return QPointF((widgetPos.x() - r.x()) / s, (widgetPos.y() - r.y()) / s);
 }
 
+QPointF SliceImageWidget::toWidgetPos(const QPointF& imagePixel) const {
+    const QRectF r = imageRect();
+    const double s = image_.isNull() ? 1.0 : r.width() / image_.width();
+    return QPointF(r.x() + imagePixel.x() * s, r.y() + imagePixel.y() * s);
+}
+
+void SliceImageWidget::paintLetters(QPainter& p, const QRectF& r) {
+    QFont font = p.font();
+    font.setBold(true);
+    p.setFont(font);
+    p.setPen(QColor(255, 230, 120));
+    const int m = 4;
+    p.drawText(r.adjusted(m, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter, letters_[0]);
+    p.drawText(r.adjusted(0, 0, -m, 0), Qt::AlignRight | Qt::AlignVCenter, letters_[1]);
+    p.drawText(r.adjusted(0, m + 14, 0, 0), Qt::AlignHCenter | Qt::AlignTop, letters_[2]);
+    p.drawText(r.adjusted(0, 0, 0, -m), Qt::AlignHCenter | Qt::AlignBottom, letters_[3]);
+}
+
 void SliceImageWidget::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.fillRect(rect(), Qt::black);
@@ -55,14 +96,47 @@ void SliceImageWidget::paintEvent(QPaintEvent*) {
         p.drawLine(QPointF(c.x() + 3, c.y()), QPointF(c.x() + 8, c.y()));
         p.drawLine(QPointF(c.x(), c.y() - 8), QPointF(c.x(), c.y() - 3));
         p.drawLine(QPointF(c.x(), c.y() + 3), QPointF(c.x(), c.y() + 8));
+        p.save();
+        p.translate(r.topLeft());
+        QtOverlayPainter::paint(p, marks_, s);
+        p.restore();
+        paintLetters(p, r);
     }
     p.setPen(QColor(200, 200, 200));
-    p.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignTop | Qt::AlignLeft, title_);
+    p.setFont(font());
+    p.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignTop | Qt::AlignLeft,
+               caption_.isEmpty() ? title_ : title_ + "  " + caption_);
 }
 
 void SliceImageWidget::mousePressEvent(QMouseEvent* event) {
-    if (event->button() == Qt::LeftButton && !image_.isNull())
+    if (event->button() != Qt::LeftButton || image_.isNull())
+        return;
+    pressed_ = true;
+    dragged_ = false;
+    pressPos_ = lastPos_ = event->pos();
+}
+
+void SliceImageWidget::mouseMoveEvent(QMouseEvent* event) {
+    if (!pressed_)
+        return;
+    if (!dragged_ && (event->pos() - pressPos_).manhattanLength() < 4)
+        return;
+    dragged_ = true;
+    const QPoint d = event->pos() - lastPos_;
+    lastPos_ = event->pos();
+    emit windowLevelDragged(d.x(), d.y());
+}
+
+void SliceImageWidget::mouseReleaseEvent(QMouseEvent* event) {
+    if (pressed_ && !dragged_ && event->button() == Qt::LeftButton)
         emit clicked(toImagePixel(event->localPos()));
+    pressed_ = false;
+}
+
+void SliceImageWidget::wheelEvent(QWheelEvent* event) {
+    const int steps = event->angleDelta().y() / 120;
+    if (steps != 0)
+        emit scrolled(steps);
 }
 
 } // namespace wvc

@@ -28,9 +28,14 @@ QImage StudyViews::renderSlice(SliceKind kind, const NavigationState& state, int
         const glm::dvec3 tangent = centerlineTangent(*study_, state.cameraIndex);
         plane = slices_.crossPlane(pose.eye, tangent, glm::normalize(pose.focal - pose.eye),
                                    pose.up, side, side);
+    } else if (focus_) {
+        plane = slices_.planeThrough(kind, *focus_, kFocusFovMm, side, side);
     } else {
         plane = slices_.orthogonalPlane(kind, pose.eye, side, side);
     }
+    const double offset = offsets_[static_cast<int>(kind)];
+    if (offset != 0.0)
+        plane.origin += offset * plane.normal();
     planes_[static_cast<int>(kind)] = plane;
     const glm::dvec2 p = plane.toPixel(pose.eye);
     marker = QPointF(p.x, p.y);

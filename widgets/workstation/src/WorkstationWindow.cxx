@@ -1,6 +1,7 @@
 #include "wvc/workstation/WorkstationWindow.h"
 
 #include "wvc/workstation/NavigationController.h"
+#include "wvc/workstation/ReadingTools.h"
 #include "wvc/workstation/SceneViewWidget.h"
 #include "wvc/workstation/ServePanel.h"
 #include "wvc/workstation/SliceImageWidget.h"
@@ -68,12 +69,15 @@ WorkstationWindow::WorkstationWindow(QWidget* parent)
     addDockWidget(Qt::RightDockWidgetArea, serve_);
     serve_->hide();
     buildMenus();
+    reading_ = new ReadingTools(this);
+    reading_->buildMenu(menuBar()->addMenu(tr("F&indings")));
     statusBar()->addPermanentWidget(position_ = new QLabel(this));
     statusBar()->showMessage(tr("Open a scan or a study folder (File menu)"));
     QSettings settings;
-    preset_ = settings.value("windowLevel", "colon").toString() == "abdomen"
-                  ? WindowLevelPreset::Abdomen
-                  : WindowLevelPreset::Colon;
+    const QString wl = settings.value("windowLevel", "colon").toString();
+    preset_ = wl == "abdomen" ? WindowLevelPreset::Abdomen
+              : wl == "bone"  ? WindowLevelPreset::Bone
+                              : WindowLevelPreset::Colon;
     restoreTransferFunctionPreset();
     connect(navigation_, &NavigationController::stateChanged, this, &WorkstationWindow::refresh);
     connect(navigation_, &NavigationController::passedOver, this, [this](int cameras) {
@@ -181,12 +185,14 @@ void WorkstationWindow::buildMenus() {
     buildNavigateMenu(menuBar()->addMenu(tr("&Navigate")));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(
-        tr("Window/level: &colon (W1500 L-600)"), this,
-        [this] { setPreset(WindowLevelPreset::Colon); }, QKeySequence(Qt::Key_1));
-    view->addAction(
-        tr("Window/level: &abdomen (W400 L40)"), this,
-        [this] { setPreset(WindowLevelPreset::Abdomen); }, QKeySequence(Qt::Key_2));
+    const char* const wl[3][2] = {{"Window/level: &lung, 2D colon reading (W1500 L-600)", "1"},
+                                  {"Window/level: &abdomen (W400 L40)", "2"},
+                                  {"Window/level: &bone (W2000 L500)", "3"}};
+    const WindowLevelPreset presets[3] = {WindowLevelPreset::Colon, WindowLevelPreset::Abdomen,
+                                          WindowLevelPreset::Bone};
+    for (int i = 0; i < 3; ++i)
+        view->addAction(
+            tr(wl[i][0]), this, [this, p = presets[i]] { setPreset(p); }, QKeySequence(wl[i][1]));
     buildLookMenu(view);
     view->addSeparator();
     view->addAction(serve_->toggleViewAction());
@@ -374,8 +380,7 @@ void WorkstationWindow::refresh(const NavigationState& state) {
 void WorkstationWindow::onSliceClicked(SliceKind kind, QPointF pixel) {
     if (!views_)
         return;
-    const glm::dvec3 world = views_->lastPlane(kind).toWorld(glm::dvec2(pixel.x(), pixel.y()));
-    navigation_->jumpTo(views_->nearestCamera(world));
+    reading_->clickSlice(kind, pixel); // the nearest position, turned to face the point
 }
 
 void WorkstationWindow::onOverviewClicked(QPoint pos) {
@@ -398,7 +403,8 @@ void WorkstationWindow::onOverviewClicked(QPoint pos) {
 
 void WorkstationWindow::setPreset(WindowLevelPreset preset) {
     preset_ = preset;
-    QSettings().setValue("windowLevel", preset == WindowLevelPreset::Abdomen ? "abdomen" : "colon");
+    const char* names[3] = {"abdomen", "colon", "bone"};
+    QSettings().setValue("windowLevel", names[static_cast<int>(preset)]);
     if (views_) {
         views_->slices().setPreset(preset);
         refresh(navigation_->state());
@@ -463,6 +469,10 @@ QString WorkstationWindow::studyInfoText() const {
     for (const std::string& note : info.notes)
         text += "\n- " + QString::fromStdString(note);
     return text;
+}
+
+const NavigationState& WorkstationWindow::navigationState() const {
+    return navigation_->state();
 }
 
 void WorkstationWindow::fail(const QString& message) {

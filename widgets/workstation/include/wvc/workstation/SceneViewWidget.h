@@ -30,6 +30,8 @@ signals:
     void dragged(float dx, float dy, bool zoom);
     /// A click without a drag, in widget pixels (y down).
     void clicked(QPoint pos);
+    /// A right click without a drag (a right drag zooms), in widget pixels.
+    void contextClicked(QPoint pos);
     void wheelZoomed(int steps);
 
 protected:

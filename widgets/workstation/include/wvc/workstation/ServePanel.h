@@ -52,6 +52,8 @@ public:
 
 signals:
     void servingChanged(bool serving);
+    /// A viewer flagged the view on its screen (the protocol's Bookmark), on the UI thread.
+    void viewerBookmarked(const wvc::ViewerBookmark& bookmark);
 
 private:
     void toggle();

@@ -13,6 +13,7 @@
 #include <QPointF>
 
 #include <memory>
+#include <optional>
 
 namespace wvc {
 
@@ -35,6 +36,14 @@ public:
     const SlicePlane& lastPlane(SliceKind kind) const { return planes_[static_cast<int>(kind)]; }
     /// The centerline camera index nearest to a world point.
     int nearestCamera(const glm::dvec3& worldMm) const;
+    /// The 2D/3D correlation point: axial, coronal and sagittal slices centre on it (with a
+    /// kFocusFovMm field of view) instead of following the camera; none to follow it again.
+    void setFocus(std::optional<glm::dvec3> pointMm) { focus_ = pointMm; }
+    std::optional<glm::dvec3> focus() const { return focus_; }
+    /// Scrolls a slice by `mm` along its normal (towards the viewer), from where it would be.
+    void setSliceOffset(SliceKind kind, double mm) { offsets_[static_cast<int>(kind)] = mm; }
+    double sliceOffset(SliceKind kind) const { return offsets_[static_cast<int>(kind)]; }
+    static constexpr double kFocusFovMm = 160.0;
 
 private:
     std::shared_ptr<const Study> study_;
@@ -42,6 +51,8 @@ private:
     OverviewScene overview_;
     SliceViews slices_;
     SlicePlane planes_[4];
+    std::optional<glm::dvec3> focus_;
+    double offsets_[4] = {0, 0, 0, 0};
 };
 
 } // namespace wvc

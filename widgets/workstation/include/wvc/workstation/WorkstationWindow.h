@@ -23,6 +23,7 @@ class QDoubleSpinBox;
 namespace wvc {
 
 class NavigationController;
+class ReadingTools;
 class SceneViewWidget;
 class SliceImageWidget;
 class StudyOpener;
@@ -48,6 +49,10 @@ public:
     NavigationController* navigation() const { return navigation_; }
     SnapshotExporter* exporter() const { return exporter_; }
     ServePanel* servePanel() const { return serve_; }
+    /// Findings, ruler, 2D/3D correlation and the report (the Findings menu and panel).
+    ReadingTools* reading() const { return reading_; }
+    /// Renders every view again for the current state (after the marks or the slices changed).
+    void rerender() { refresh(navigationState()); }
     SceneViewWidget* endoscopicWidget() const { return endoscopic_; }
     SceneViewWidget* overviewWidget() const { return overview_; }
     SliceImageWidget* sliceWidget(SliceKind kind) const { return slices_[int(kind)]; }
@@ -88,11 +93,13 @@ private:
     void rebuildRecentMenu();
     void showShortcuts();
     void fail(const QString& message);
+    const NavigationState& navigationState() const;
 
     NavigationController* navigation_;
     StudyOpener* opener_;
     SnapshotExporter* exporter_;
     ServePanel* serve_ = nullptr;
+    ReadingTools* reading_ = nullptr;
     std::unique_ptr<StudyViews> views_;
     SceneViewWidget* endoscopic_ = nullptr;
     SceneViewWidget* overview_ = nullptr;

@@ -1,0 +1,288 @@
+/// The reading loop on the workstation as a radiologist drives it, on the medium phantom with
+/// its known polyps: a click on a polyp's tip in the endoscopic view (2D/3D correlation), the
+/// slices centred on it, a ruler across the true diameter on a slice, "Mark finding", the
+/// marker in every view, undo/redo in findings.json, a finding added by wvc-findings showing
+/// up, a handheld's bookmark over a real server and client within 1 s, the report export.
+
+#include "wvc/client/RemoteSession.h"
+#include "wvc/rendering/EndoscopicCamera.h"
+#include "wvc/rendering/SceneMarks.h"
+#include "wvc/study/StudyFolder.h"
+#include "wvc/workstation/FindingsController.h"
+#include "wvc/workstation/FindingsPanel.h"
+#include "wvc/workstation/NavigationController.h"
+#include "wvc/workstation/ReadingTools.h"
+#include "wvc/workstation/SceneViewWidget.h"
+#include "wvc/workstation/ServePanel.h"
+#include "wvc/workstation/SliceImageWidget.h"
+#include "wvc/workstation/StudyViews.h"
+#include "wvc/workstation/ViewOverlayWidget.h"
+#include "wvc/workstation/WorkstationWindow.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+using namespace wvc;
+
+namespace {
+QString gStudyDir; ///< the medium phantom study (fixture medium_study)
+
+struct Polyp {
+    glm::dvec3 centre;
+    double radius;
+    QString segment;
+};
+
+/// The medium phantom's polyps from its truth JSON (beside the study's folder).
+std::vector<Polyp> truthPolyps() {
+    QFile f(QFileInfo(gStudyDir).dir().filePath("medium/ct.truth.json"));
+    f.open(QIODevice::ReadOnly);
+    std::vector<Polyp> out;
+    for (const QJsonValue& v : QJsonDocument::fromJson(f.readAll()).object()["polyps"].toArray()) {
+        const QJsonArray c = v.toObject()["center_mm"].toArray();
+        out.push_back({{c[0].toDouble(), c[1].toDouble(), c[2].toDouble()},
+                       0.5 * v.toObject()["diameter_mm"].toDouble(),
+                       v.toObject()["segment"].toString()});
+    }
+    return out;
+}
+
+int countCircles(const OverlayList& overlays, OverlayColor color) {
+    int n = 0;
+    for (const OverlayMarker& m : overlays.markers)
+        n += m.shape == OverlayMarker::Shape::Circle && m.color == color;
+    return n;
+}
+} // namespace
+
+/// @brief One window through the whole reading, in order.
+class FindingsWorkstationTest : public QObject {
+    Q_OBJECT
+    WorkstationWindow* window_ = nullptr;
+    QTemporaryDir scratch_;
+    QString study_;
+    Polyp polyp_;
+    int viewpoint_ = -1;
+
+    ReadingTools* reading() const { return window_->reading(); }
+    FindingsController* findings() const { return reading()->findings(); }
+
+    /// The transverse polyp (10 mm) and a centerline camera 8 to 20 positions before or
+    /// after it, the view aimed at its centre.
+    void aimAtPolyp() {
+        for (const Polyp& p : truthPolyps())
+            if (p.segment == "transverse")
+                polyp_ = p;
+        const Study& s = window_->views()->study();
+        int nearest = window_->views()->nearestCamera(polyp_.centre);
+        viewpoint_ = nearest - 12;
+        const EndoscopicCamera camera(s.path);
+        window_->navigation()->setState(camera.aimAt(NavigationState{}, viewpoint_, polyp_.centre));
+    }
+
+private slots:
+    void initTestCase() {
+        QVERIFY2(StudyFolder::exists(gStudyDir.toStdString()), qPrintable(gStudyDir));
+        QSettings().setValue("serve/port", 0);
+        QSettings().setValue("serve/codec", "viewer");
+        QSettings().setValue("serve/frameSize", "viewer");
+        QSettings().setValue("windowLevel", "colon");
+        study_ = scratch_.filePath("study");
+        QVERIFY(QProcess::execute("cp", {"-r", gStudyDir, study_}) == 0);
+        QFile::remove(study_ + "/findings.json");
+        window_ = new WorkstationWindow;
+        window_->resize(1400, 900);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_));
+        QSignalSpy opened(window_, &WorkstationWindow::studyOpened);
+        window_->openPath(study_);
+        QVERIFY(opened.count() > 0 || opened.wait(60000));
+        QVERIFY(findings()->isOpen());
+    }
+
+    void clickOnThePolypTipFindsItsSurfaceAndCentresTheSlices() {
+        aimAtPolyp();
+        QApplication::processEvents();
+        SceneViewWidget* endo = window_->endoscopicWidget();
+        const QPoint centre(endo->width() / 2, endo->height() / 2); // where the tip projects
+        QTest::mouseClick(endo, Qt::LeftButton, {}, centre);
+        QTRY_VERIFY(findings()->focus().has_value());
+        QTest::qWait(100); // the views redraw right after the click
+        const glm::dvec3 hit = *findings()->focus();
+        const double fromSurface = std::abs(glm::distance(hit, polyp_.centre) - polyp_.radius);
+        qInfo("clicked the %.0f mm polyp's tip: %.2f mm from its surface", 2 * polyp_.radius,
+              fromSurface);
+        QVERIFY2(fromSurface <= 1.5, qPrintable(QString::number(fromSurface)));
+        for (SliceKind kind : {SliceKind::Axial, SliceKind::Coronal, SliceKind::Sagittal}) {
+            const SlicePlane& plane = window_->views()->lastPlane(kind);
+            const glm::dvec2 at = plane.toPixel(hit);
+            QVERIFY(std::abs(at.x - plane.width / 2.0) < 1.0);
+            QVERIFY(std::abs(at.y - plane.height / 2.0) < 1.0);
+            QVERIFY(std::abs(glm::dot(hit - plane.origin, plane.normal())) < 1e-6);
+        }
+        // The axial slice reads R to L, anterior at the top (radiological convention).
+        QCOMPARE(window_->sliceWidget(SliceKind::Axial)->orientationLetters(), QString("RLAP"));
+    }
+
+    void rulerAcrossTheTrueDiameterReadsItWithinOneMillimetre() {
+        findings()->setFocus(polyp_.centre); // slices through the polyp's centre
+        reading()->setTool(ReadingTools::Tool::Ruler);
+        SliceImageWidget* axial = window_->sliceWidget(SliceKind::Axial);
+        const SlicePlane& plane = window_->views()->lastPlane(SliceKind::Axial);
+        for (double side : {-1.0, 1.0}) {
+            const glm::dvec2 px = plane.toPixel(polyp_.centre + side * polyp_.radius * plane.xAxis);
+            QTest::mouseClick(axial, Qt::LeftButton, {},
+                              axial->toWidgetPos(QPointF(px.x, px.y)).toPoint());
+        }
+        const double length = findings()->rulerLengthMm();
+        qInfo("ruler across the %.1f mm diameter reads %.2f mm", 2 * polyp_.radius, length);
+        QVERIFY2(std::abs(length - 2 * polyp_.radius) <= 1.0, qPrintable(QString::number(length)));
+        reading()->setTool(ReadingTools::Tool::Navigate);
+    }
+
+    void markFindingTakesTheRulerAndShowsInEveryView() {
+        const auto ruler = findings()->ruler();
+        QVERIFY(ruler && ruler->complete);
+        auto* mark = window_->findChild<QAction*>("markFinding");
+        QVERIFY(mark);
+        QCOMPARE(mark->shortcut(), QKeySequence(Qt::Key_M));
+        mark->trigger();
+        QCOMPARE(int(findings()->findings().size()), 1);
+        const Finding f = findings()->findings().front();
+        QCOMPARE(f.type, FindingType::Polyp);
+        QCOMPARE(QString(colonSegmentName(f.segment)), polyp_.segment);
+        QVERIFY(std::abs(f.sizeMm - 2 * polyp_.radius) <= 1.0);
+        QVERIFY(f.camera.has_value());
+        QCOMPARE(f.camera->state.cameraIndex, viewpoint_);
+        // On disk at once.
+        QCOMPARE(int(FindingsStore(study_.toStdString()).findings().size()), 1);
+        // Drawn in every view: the endoscopic and overview layers, the slices through it.
+        QTest::qWait(50); // the views redraw right after the list
+        QVERIFY(
+            countCircles(reading()->endoscopicOverlay()->overlays(), SceneMarkColors::kSelected) +
+                countCircles(reading()->endoscopicOverlay()->overlays(),
+                             SceneMarkColors::kFinding) ==
+            1);
+        QCOMPARE(countCircles(reading()->overviewOverlay()->overlays(), SceneMarkColors::kSelected),
+                 1);
+        auto* table = reading()->panel()->table();
+        QCOMPARE(table->rowCount(), 1);
+        QCOMPARE(table->item(0, 4)->text(), QString("C3")); // 10 mm
+        QVERIFY(reading()->panel()->categoryText().startsWith("C-RADS C3"));
+    }
+
+    void undoAndRedoReachTheFile() {
+        QVERIFY(findings()->undo());
+        QCOMPARE(int(findings()->findings().size()), 0);
+        QCOMPARE(int(FindingsStore(study_.toStdString()).findings().size()), 0);
+        QVERIFY(findings()->redo());
+        QCOMPARE(int(FindingsStore(study_.toStdString()).findings().size()), 1);
+    }
+
+    void aFindingAddedByWvcFindingsShowsUp() {
+        const Polyp other = truthPolyps().front();
+        QProcess cli;
+        cli.start(qEnvironmentVariable("WVC_BIN_DIR") + "/wvc-findings",
+                  {study_, "add", "--point",
+                   QString("%1,%2,%3").arg(other.centre.x).arg(other.centre.y).arg(other.centre.z),
+                   "--size", "6", "--note", "from a script"});
+        QVERIFY(cli.waitForFinished(20000));
+        QCOMPARE(cli.exitCode(), 0);
+        QTRY_COMPARE_WITH_TIMEOUT(int(findings()->findings().size()), 2, 5000);
+        QCOMPARE(reading()->panel()->table()->rowCount(), 2);
+    }
+
+    void aHandheldBookmarkReachesTheListWithinOneSecond() {
+        ServePanel* serve = window_->servePanel();
+        QCOMPARE(serve->startServing(), QString());
+        const QStringList words = serve->readyLine().split(' '); // listening on A:P token T
+        QCOMPARE(words.size(), 5);
+        RemoteSession viewer;
+        ViewerSettings s;
+        s.host = words[2].section(':', 0, 0).toStdString();
+        s.port = static_cast<std::uint16_t>(words[2].section(':', 1).toInt());
+        s.token = words[4].toStdString();
+        s.codec = CodecId::Png;
+        s.clientName = "test handheld";
+        std::vector<wvc::protocol::Frame> frames;
+        QObject::connect(&viewer, &RemoteSession::frameArrived,
+                         [&frames](const protocol::Frame& f) { frames.push_back(f); });
+        QSignalSpy shown(&viewer, &RemoteSession::frameShown);
+        QObject::connect(&viewer, &RemoteSession::ready, &viewer, [&viewer] { viewer.refresh(); });
+        viewer.start(s);
+        QTRY_VERIFY_WITH_TIMEOUT(shown.count() > 0, 30000);
+        // The handheld's frame carries the findings as overlay vectors every client draws.
+        const DecodedFramePtr onScreen = qvariant_cast<DecodedFramePtr>(shown.last().at(0));
+        QVERIFY(onScreen && countCircles(onScreen->overlays, SceneMarkColors::kFinding) +
+                                    countCircles(onScreen->overlays, SceneMarkColors::kSelected) >=
+                                1);
+        // Measured from the tap, with the frames the connection asked for already shown (the
+        // workstation renders them on its own thread, so a tap during one waits for it).
+        QTRY_VERIFY_WITH_TIMEOUT(viewer.isIdle(), 30000);
+        QTest::qWait(200);
+        QElapsedTimer clock;
+        clock.start();
+        QVERIFY(viewer.bookmark("look again"));
+        QSignalSpy changed(findings(), &FindingsController::changed);
+        while (findings()->findings().size() < 3 && clock.elapsed() < 5000)
+            QTest::qWait(5);
+        const qint64 ms = clock.elapsed();
+        qInfo("bookmark from the handheld reached the list in %lld ms", ms);
+        QVERIFY(ms <= 1000);
+        const Finding& b = findings()->findings().back();
+        QCOMPARE(b.type, FindingType::Bookmark);
+        QCOMPARE(QString::fromStdString(b.note), QString("look again"));
+        QVERIFY(QString::fromStdString(b.source).startsWith("handheld"));
+        viewer.goodbye();
+        serve->stopServing();
+    }
+
+    void exportsTheReport() {
+        const QString out = scratch_.filePath("report");
+        QCOMPARE(reading()->exportReportTo(out), QString());
+        QVERIFY(QFileInfo(out + "/report.pdf").size() > 1000);
+        QCOMPARE(QDir(out + "/dicom").entryList({"*.dcm"}).size(), 12); // 3 findings x 4
+        // A picture of the workstation with its findings (docs/images, by hand).
+        reading()->goTo(1);
+        QApplication::processEvents();
+        const QString shot = scratch_.filePath("workstation-findings.png");
+        QVERIFY(window_->grab().save(shot));
+        if (qEnvironmentVariableIsSet("WVC_SCREENSHOT_DIR"))
+            window_->grab().save(qEnvironmentVariable("WVC_SCREENSHOT_DIR") +
+                                 "/workstation-findings.png");
+    }
+
+    void cleanupTestCase() { delete window_; }
+};
+
+int main(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("wvc-test");
+    QApplication::setApplicationName("workstation-findings-test");
+    if (argc > 1)
+        gStudyDir = QString::fromLocal8Bit(argv[1]);
+    FindingsWorkstationTest test;
+    char* qtArgs[] = {argv[0]};
+    return QTest::qExec(&test, 1, qtArgs);
+}
+
+#include "test_workstation_findings.moc"
