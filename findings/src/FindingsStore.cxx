@@ -62,8 +62,9 @@ void FindingsStore::readLocked() {
 }
 
 bool FindingsStore::reload() {
+    // No lock to read: every write replaces the file by a rename, so a reader sees the list
+    // before or after a change, and a study in a folder one may not write still opens.
     const FindingsDocument before = doc_;
-    FileLock lock(lockPath_);
     readLocked();
     return !(doc_ == before);
 }

@@ -207,6 +207,18 @@ TEST(FindingsStore, AnotherProgramsFindingIsKept) {
     EXPECT_TRUE(script.reload());
 }
 
+TEST(FindingsStore, ReadingLeavesTheStudyFolderAsItIs) {
+    // Opening and reloading take no lock (writes are renames), so a study in a folder the
+    // reader may not write opens, and a reader adds nothing to the folder.
+    const std::string dir = scratch("read-only");
+    { FindingsStore(dir).add(polyp(8)); }
+    fs::remove(dir + "/findings.json.lock");
+    FindingsStore reader(dir);
+    EXPECT_FALSE(reader.reload());
+    EXPECT_EQ(reader.findings().size(), 1u);
+    EXPECT_FALSE(fs::exists(dir + "/findings.json.lock"));
+}
+
 TEST(FindingsStore, UnreadableFileIsRefusedAndLeftAsItIs) {
     const std::string dir = scratch("corrupt");
     const std::string path = dir + "/findings.json";
