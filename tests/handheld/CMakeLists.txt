@@ -8,3 +8,12 @@ wvc_add_test(NAME test_handheld LABEL remote SOURCES test_handheld.cxx
   ARGS ${CMAKE_BINARY_DIR}/test-data/small-study)
 set_tests_properties(test_handheld PROPERTIES FIXTURES_REQUIRED small_study)
 add_dependencies(test_handheld wvc-server)
+if(TARGET wvc-findings)
+  # Findings on a handheld: wvc-findings adds one to a copy of the study, wvc-server draws it
+  # on the frames, the window's "Bookmark this view" lands in the copy's findings.json.
+  wvc_add_test(NAME test_handheld_findings LABEL remote SOURCES test_handheld_findings.cxx
+    LIBS wvc_widgets_handheld wvc_client wvc_findings wvc_rendering Qt5::Test TIMEOUT 180
+    ARGS ${CMAKE_BINARY_DIR}/test-data/small-study)
+  set_tests_properties(test_handheld_findings PROPERTIES FIXTURES_REQUIRED small_study)
+  add_dependencies(test_handheld_findings wvc-server wvc-findings)
+endif()
