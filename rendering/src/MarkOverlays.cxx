@@ -157,6 +157,12 @@ void MarkOverlays::addToView(const SceneMarks& marks, const Projector& project,
             addText(std::to_string(m.label), float(at.x + r + 2), float(at.y - r - textPx), textPx,
                     c, tile, out);
     }
+    if (marks.focusMm) { // the 2D/3D correlation point: a crosshair where it is in sight
+        const SceneMark focus{*marks.focusMm, 0.0, 0, false};
+        if (const auto p = project(focus.positionMm); p && visible(focus))
+            out.markers.push_back(marker(OverlayMarker::Shape::Cross, SceneMarkColors::kCrosshair,
+                                         tile, inTile(*p, tile), r));
+    }
     for (const SceneRuler& ruler : marks.rulers) {
         const auto a = project(ruler.aMm);
         if (!a)

@@ -137,7 +137,25 @@ private slots:
             QVERIFY(std::abs(at.x - plane.width / 2.0) < 1.0);
             QVERIFY(std::abs(at.y - plane.height / 2.0) < 1.0);
             QVERIFY(std::abs(glm::dot(hit - plane.origin, plane.normal())) < 1e-6);
+            // The crosshair: a horizontal and a vertical line through the point, in green.
+            int through = 0;
+            for (const OverlayPolyline& l : window_->sliceWidget(kind)->marks().polylines)
+                if (l.color == SceneMarkColors::kCrosshair && l.points.size() == 2 &&
+                    (std::abs(l.points[0][0] - at.x) < 1.0 ||
+                     std::abs(l.points[0][1] - at.y) < 1.0))
+                    ++through;
+            QVERIFY2(through >= 4, qPrintable(QString("%1 crosshair strokes").arg(through)));
         }
+        // The overview marks the point (a green cross where it projects).
+        const auto& overview = window_->views()->overview();
+        const glm::dvec2 o = overview.project(hit, window_->overviewWidget()->width(),
+                                              window_->overviewWidget()->height());
+        bool marked = false;
+        for (const OverlayMarker& m : reading()->overviewOverlay()->overlays().markers)
+            marked |= m.shape == OverlayMarker::Shape::Cross &&
+                      m.color == SceneMarkColors::kCrosshair &&
+                      std::hypot(m.x - o.x, m.y - o.y) < 1.0;
+        QVERIFY(marked);
         // The axial slice reads R to L, anterior at the top (radiological convention).
         QCOMPARE(window_->sliceWidget(SliceKind::Axial)->orientationLetters(), QString("RLAP"));
     }

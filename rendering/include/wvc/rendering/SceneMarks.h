@@ -65,7 +65,8 @@ public:
     /// inside a polyp (at its centre) counts as visible when its surface is.
     using Visibility = std::function<bool(const SceneMark&)>;
     /// A perspective view (endoscopic or overview): visible markers as circles with their
-    /// number, rulers as lines on top (a ruler is read, not hidden) with their length.
+    /// number, the focus as a green cross where it is visible, rulers as lines on top (a
+    /// ruler is read, not hidden) with their length.
     static void addToView(const SceneMarks& marks, const Projector& project,
                           const Visibility& visible, const OverlayClip& tile, OverlayList& out);
 

@@ -31,6 +31,7 @@ public:
     /// A second line under the title (window/level, offset).
     void setCaption(const QString& caption);
     const QImage& image() const { return image_; }
+    const OverlayList& marks() const { return marks_; }
     QString title() const { return title_; }
     QString orientationLetters() const {
         return letters_[0] + letters_[1] + letters_[2] + letters_[3];
