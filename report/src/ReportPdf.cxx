@@ -69,13 +69,18 @@ void drawHeader(QPainter& p, PageCursor& c, const ReportData& r) {
     c.gap(20);
     const DicomSource& d = r.identity.ids;
     if (r.identity.fromDicom) {
+        // A field the source leaves empty is left out, not printed with nothing after it.
+        const auto field = [](const char* label, const QString& value) {
+            return value.isEmpty() ? QString() : QString("    %1 %2").arg(label, value);
+        };
         c.line("Patient", 12, true);
-        c.line(q(d.patientName.empty() ? "(no name)" : d.patientName) + "    ID " + q(d.patientId) +
-                   "    born " + dicomDate(d.patientBirthDate) + "    sex " + q(d.patientSex),
+        c.line(q(d.patientName.empty() ? "(no name)" : d.patientName) +
+                   field("ID", q(d.patientId)) + field("born", dicomDate(d.patientBirthDate)) +
+                   field("sex", q(d.patientSex)),
                10, false, 20);
         c.line("Study", 12, true);
-        c.line(q(d.studyDescription) + "    " + dicomDate(d.studyDate) + "    accession " +
-                   q(d.accessionNumber),
+        c.line((d.studyDescription.empty() ? QString("(no description)") : q(d.studyDescription)) +
+                   field("date", dicomDate(d.studyDate)) + field("accession", q(d.accessionNumber)),
                10, false, 20);
         c.line(q("Study Instance UID " + d.studyInstanceUid), 9, false, 20);
     } else {
