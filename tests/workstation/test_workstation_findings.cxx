@@ -27,6 +27,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMenu>
+#include <QMouseEvent>
 #include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
@@ -34,7 +36,9 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
+#include <QWheelEvent>
 
 #include <glm/geometric.hpp>
 
@@ -286,6 +290,72 @@ private slots:
         if (qEnvironmentVariableIsSet("WVC_SCREENSHOT_DIR"))
             window_->grab().save(qEnvironmentVariable("WVC_SCREENSHOT_DIR") +
                                  "/workstation-findings.png");
+    }
+
+    void slicePresetsDragAndWheel() {
+        // Window/level presets (View menu keys 1 lung, 2 abdomen, 3 bone), drag to adjust.
+        QAction* bone = nullptr;
+        for (QAction* a : window_->findChildren<QAction*>())
+            if (a->shortcut() == QKeySequence("3"))
+                bone = a;
+        QVERIFY(bone);
+        bone->trigger();
+        QCOMPARE(window_->views()->slices().windowLevel().window, 2000.0);
+        QCOMPARE(window_->views()->slices().windowLevel().level, 500.0);
+        SliceImageWidget* axial = window_->sliceWidget(SliceKind::Axial);
+        const QImage before = axial->image();
+        const QPoint from(axial->width() / 2, axial->height() / 2);
+        const auto send = [axial](QEvent::Type type, QPoint at, Qt::MouseButtons buttons) {
+            QMouseEvent e(type, at, axial->mapToGlobal(at), Qt::LeftButton, buttons, {});
+            QApplication::sendEvent(axial, &e);
+        };
+        send(QEvent::MouseButtonPress, from, Qt::LeftButton);
+        for (int dx = 5; dx <= 50; dx += 5)
+            send(QEvent::MouseMove, from + QPoint(dx, 0), Qt::LeftButton);
+        send(QEvent::MouseButtonRelease, from + QPoint(50, 0), Qt::NoButton);
+        QCOMPARE(window_->views()->slices().windowLevel().window, 2000.0 + 4.0 * 50);
+        QVERIFY(axial->image() != before);
+        // The wheel scrolls the slice along its normal, one voxel per step.
+        const SlicePlane plane = window_->views()->lastPlane(SliceKind::Axial);
+        const auto& sp = window_->views()->study().info.spacingMm;
+        const double voxel = std::min({sp[0], sp[1], sp[2]});
+        QWheelEvent wheel(QPointF(from), QPointF(axial->mapToGlobal(from)), QPoint(),
+                          QPoint(0, 240), Qt::NoButton, {}, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(axial, &wheel);
+        const SlicePlane scrolled = window_->views()->lastPlane(SliceKind::Axial);
+        QVERIFY(std::abs(glm::dot(scrolled.origin - plane.origin, plane.normal()) - 2 * voxel) <
+                1e-6);
+        // The patient orientation letters (left, right, top, bottom of each image).
+        QCOMPARE(window_->sliceWidget(SliceKind::Coronal)->orientationLetters(), QString("RLSI"));
+        QCOMPARE(window_->sliceWidget(SliceKind::Sagittal)->orientationLetters(), QString("APSI"));
+        window_->views()->setSliceOffset(SliceKind::Axial, 0.0);
+    }
+
+    void markFindingFromASlicesContextMenu() {
+        const int before = int(findings()->findings().size());
+        const Polyp target = truthPolyps().back();
+        findings()->setFocus(target.centre);
+        QApplication::processEvents();
+        SliceImageWidget* coronal = window_->sliceWidget(SliceKind::Coronal);
+        const glm::dvec2 px =
+            window_->views()->lastPlane(SliceKind::Coronal).toPixel(target.centre);
+        const QPoint at = coronal->toWidgetPos(QPointF(px.x, px.y)).toPoint();
+        QString chosen;
+        QTimer::singleShot(200, [&chosen] { // the menu is modal: pick its first entry
+            if (auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget())) {
+                chosen = menu->actions().value(0)->text();
+                menu->actions().value(0)->trigger();
+                menu->close();
+            }
+        });
+        emit coronal->customContextMenuRequested(at);
+        QCOMPARE(chosen, QString("Mark finding here"));
+        QCOMPARE(int(findings()->findings().size()), before + 1);
+        const Finding& f = findings()->findings().back();
+        const glm::dvec3 p(f.positionMm[0], f.positionMm[1], f.positionMm[2]);
+        QVERIFY2(glm::distance(p, target.centre) < 1.5,
+                 qPrintable(QString::number(glm::distance(p, target.centre))));
+        QCOMPARE(QString(colonSegmentName(f.segment)), target.segment);
     }
 
     void cleanupTestCase() { delete window_; }
