@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <string>
 
 using namespace wvc::protocol;
 
@@ -28,6 +29,8 @@ std::vector<Message> clientMessages() {
     for (std::uint8_t k = kFirstCommandKind; k <= kLastCommandKind; ++k) {
         Command c;
         c.kind = static_cast<CommandKind>(k);
+        if (std::string(commandKindName(c.kind)) == "unknown") // a number kept for another use
+            continue;
         c.seq = k;
         if (c.kind == CommandKind::Direction)
             c.direction = -1;
