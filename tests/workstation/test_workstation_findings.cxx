@@ -28,6 +28,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QMenu>
+#include <QMenuBar>
 #include <QMouseEvent>
 #include <QProcess>
 #include <QSettings>
@@ -278,6 +279,12 @@ private slots:
     }
 
     void exportsTheReport() {
+        // File > Export report (and the Findings menu): one action, Ctrl+R.
+        auto* action = window_->findChild<QAction*>("exportReport");
+        QVERIFY(action);
+        QCOMPARE(action->shortcut(), QKeySequence(QString("Ctrl+R")));
+        QMenu* file = window_->menuBar()->actions().value(0)->menu();
+        QVERIFY(file && file->title() == "&File" && file->actions().contains(action));
         const QString out = scratch_.filePath("report");
         QCOMPARE(reading()->exportReportTo(out), QString());
         QVERIFY(QFileInfo(out + "/report.pdf").size() > 1000);

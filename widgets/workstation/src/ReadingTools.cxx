@@ -115,9 +115,18 @@ void ReadingTools::buildMenu(QMenu* menu) {
     menu->addAction(tr("&Redo finding change"), findings_, &FindingsController::redo,
                     QKeySequence::Redo);
     menu->addSeparator();
-    menu->addAction(tr("Export &report (PDF and DICOM)..."), this, &ReadingTools::exportReport,
-                    QKeySequence(tr("Ctrl+R")));
+    menu->addAction(reportAction());
     menu->addAction(panel_->toggleViewAction());
+}
+
+QAction* ReadingTools::reportAction() {
+    if (!reportAction_) {
+        reportAction_ = new QAction(tr("Export &report (PDF and DICOM)..."), this);
+        reportAction_->setObjectName("exportReport");
+        reportAction_->setShortcut(QKeySequence(tr("Ctrl+R")));
+        connect(reportAction_, &QAction::triggered, this, &ReadingTools::exportReport);
+    }
+    return reportAction_;
 }
 
 void ReadingTools::setTool(Tool tool) {

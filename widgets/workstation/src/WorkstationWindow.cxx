@@ -68,9 +68,8 @@ WorkstationWindow::WorkstationWindow(QWidget* parent)
     serve_ = new ServePanel(this);
     addDockWidget(Qt::RightDockWidgetArea, serve_);
     serve_->hide();
+    reading_ = new ReadingTools(this); // before the menus: File > Export report is its action
     buildMenus();
-    reading_ = new ReadingTools(this);
-    reading_->buildMenu(menuBar()->addMenu(tr("F&indings")));
     statusBar()->addPermanentWidget(position_ = new QLabel(this));
     statusBar()->showMessage(tr("Open a scan or a study folder (File menu)"));
     QSettings settings;
@@ -198,6 +197,8 @@ void WorkstationWindow::buildMenus() {
     view->addAction(serve_->toggleViewAction());
     serve_->toggleViewAction()->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
 
+    reading_->buildMenu(menuBar()->addMenu(tr("F&indings")));
+
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Keyboard shortcuts"), this, &WorkstationWindow::showShortcuts,
                     QKeySequence::HelpContents);
@@ -221,6 +222,7 @@ void WorkstationWindow::buildFileMenu(QMenu* file) {
     file->addAction(
         tr("Export fly-through &sequence..."), exporter_, [this] { exporter_->exportSequence(); },
         QKeySequence(tr("Ctrl+Alt+E")));
+    file->addAction(reading_->reportAction());
     file->addAction(
         tr("Study &information..."), this,
         [this] { QMessageBox::information(this, tr("Study information"), studyInfoText()); },
@@ -440,8 +442,11 @@ void WorkstationWindow::showShortcuts() {
                                  a->text().remove('&').toHtmlEscaped());
     text += "<tr><td><b>drag</b></td><td>look around (endoscopic) / orbit (overview)</td></tr>"
             "<tr><td><b>right drag, wheel</b></td><td>zoom</td></tr>"
-            "<tr><td><b>click</b></td><td>jump to the nearest centerline position (slices, "
-            "overview)</td></tr></table>";
+            "<tr><td><b>click</b></td><td>the endoscopic view: centre the slices on the wall "
+            "point (or a ruler point); a slice: look at the point from the nearest centerline "
+            "position; the overview: jump to the nearest position</td></tr>"
+            "<tr><td><b>drag, wheel on a slice</b></td><td>window/level, scroll</td></tr>"
+            "<tr><td><b>right click</b></td><td>Mark finding here, ruler</td></tr></table>";
     QMessageBox::information(this, tr("Keyboard shortcuts"), text);
 }
 

@@ -38,6 +38,8 @@ public:
     ViewOverlayWidget* overviewOverlay() const { return overviewOverlay_; }
     /// The Findings menu: mark finding (M), ruler (L), centre slices, undo/redo, report.
     void buildMenu(QMenu* menu);
+    /// File > Export report and Findings > Export report (Ctrl+R): one action in both menus.
+    QAction* reportAction();
     Tool tool() const { return tool_; }
     void setTool(Tool tool);
 
@@ -74,6 +76,7 @@ private:
     ViewOverlayWidget* endoscopicOverlay_;
     ViewOverlayWidget* overviewOverlay_;
     QAction* rulerAction_ = nullptr;
+    QAction* reportAction_ = nullptr;
     Tool tool_ = Tool::Navigate;
     bool rerenderPending_ = false;
     QString studyDir_;
