@@ -42,6 +42,7 @@
 #include <QWheelEvent>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <cmath>
 
@@ -163,6 +164,44 @@ private slots:
         QVERIFY(marked);
         // The axial slice reads R to L, anterior at the top (radiological convention).
         QCOMPARE(window_->sliceWidget(SliceKind::Axial)->orientationLetters(), QString("RLAP"));
+    }
+
+    void rulerOnTheWallInTheEndoscopicViewReadsTheDistanceIn3D() {
+        // Two clicks on the polyp in the endoscopic view, 0.6 of its radius left and right of
+        // its centre: the truth is where those pixels' rays meet the polyp's sphere.
+        aimAtPolyp();
+        QApplication::processEvents();
+        SceneViewWidget* endo = window_->endoscopicWidget();
+        const CameraPose pose = window_->views()->endoscopic().pose(window_->navigation()->state());
+        const glm::dvec3 dir = glm::normalize(pose.focal - pose.eye);
+        const glm::dvec3 right = glm::normalize(glm::cross(dir, pose.up));
+        const glm::dvec3 up = glm::cross(right, dir);
+        const double w = endo->width(), h = endo->height();
+        const double tanHalf = std::tan(glm::radians(pose.viewAngleDeg) / 2.0);
+        const double depth = glm::dot(polyp_.centre - pose.eye, dir);
+        const double pxPerMm = 0.5 * h / (depth * tanHalf);
+        reading()->setTool(ReadingTools::Tool::Ruler);
+        std::vector<glm::dvec3> truth;
+        for (double side : {-0.6, 0.6}) {
+            const QPoint at(int(std::lround(w / 2 + side * polyp_.radius * pxPerMm)), int(h / 2));
+            QTest::mouseClick(endo, Qt::LeftButton, {}, at);
+            const glm::dvec3 ray =
+                glm::normalize(dir + right * ((at.x() + 0.5 - w / 2) / (h / 2) * tanHalf) -
+                               up * ((at.y() + 0.5 - h / 2) / (h / 2) * tanHalf));
+            const glm::dvec3 oc = polyp_.centre - pose.eye;
+            const double b = glm::dot(ray, oc);
+            const double disc = b * b - (glm::dot(oc, oc) - polyp_.radius * polyp_.radius);
+            QVERIFY(disc > 0.0);
+            truth.push_back(pose.eye + (b - std::sqrt(disc)) * ray);
+        }
+        const double expected = glm::distance(truth[0], truth[1]);
+        const double length = findings()->rulerLengthMm();
+        qInfo("ruler on the wall in the endoscopic view: %.2f mm, the surface points are %.2f mm "
+              "apart",
+              length, expected);
+        QVERIFY2(std::abs(length - expected) <= 1.0,
+                 qPrintable(QString("%1 vs %2").arg(length).arg(expected)));
+        reading()->setTool(ReadingTools::Tool::Navigate);
     }
 
     void rulerAcrossTheTrueDiameterReadsItWithinOneMillimetre() {
