@@ -1,7 +1,9 @@
 # wvc_add_test(NAME <name> LABEL <unit|render|remote|app> SOURCES ... LIBS ... [TIMEOUT s])
 # One test executable per call, registered with ctest under its label.
 # Tests that need ../shared/data get WVC_SHARED_DATA in their environment; they skip
-# (GTEST_SKIP) with a clear message when the folder is missing.
+# (GTEST_SKIP) with a clear message when the folder is missing. Qt settings (QSettings) live
+# in the build folder (XDG_CONFIG_HOME), so checkouts testing side by side on one machine do
+# not change each other's.
 set(WVC_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Shared test data folder")
 function(wvc_add_test)
   cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS;ARGS" ${ARGN})
@@ -14,5 +16,5 @@ function(wvc_add_test)
     set(T_TIMEOUT 300)
   endif()
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "WVC_SHARED_DATA=${WVC_SHARED_DATA};WVC_SOURCE_DIR=${CMAKE_SOURCE_DIR};WVC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;WVC_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp")
+    ENVIRONMENT "WVC_SHARED_DATA=${WVC_SHARED_DATA};WVC_SOURCE_DIR=${CMAKE_SOURCE_DIR};WVC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;WVC_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config")
 endfunction()
