@@ -28,8 +28,14 @@ glm::dvec3 orthogonalUnit(const glm::dvec3& v, const glm::dvec3& n, const glm::d
 } // namespace
 
 WindowLevel windowLevelOf(WindowLevelPreset preset) {
-    return preset == WindowLevelPreset::Abdomen ? WindowLevel{400.0, 40.0}
-                                                : WindowLevel{1500.0, -600.0};
+    switch (preset) {
+    case WindowLevelPreset::Abdomen:
+        return {400.0, 40.0};
+    case WindowLevelPreset::Bone:
+        return {2000.0, 500.0};
+    default:
+        return {1500.0, -600.0};
+    }
 }
 
 glm::dvec3 SlicePlane::normal() const {
@@ -129,6 +135,17 @@ SlicePlane SliceViews::orthogonalPlane(SliceKind kind, const glm::dvec3& cameraM
     const glm::dvec3 volumeCentre = 0.5 * (boundsMin_ + boundsMax_);
     const glm::dvec3 centre = volumeCentre + glm::dot(cameraMm - volumeCentre, n) * n;
     p.origin = centre - (0.5 * (p.width - 1) * p.pixelMm) * p.xAxis -
+               (0.5 * (p.height - 1) * p.pixelMm) * p.yAxis;
+    return p;
+}
+
+SlicePlane SliceViews::planeThrough(SliceKind kind, const glm::dvec3& centreMm, double fovMm,
+                                    int width, int height) const {
+    SlicePlane p = orthogonalPlane(kind, centreMm, width, height);
+    const glm::dvec3 extent = boundsMax_ - boundsMin_;
+    const double fov = std::clamp(fovMm, 1.0, std::max({extent.x, extent.y, extent.z}));
+    p.pixelMm = std::max(fov / std::max(p.width, p.height), 1e-3);
+    p.origin = centreMm - (0.5 * (p.width - 1) * p.pixelMm) * p.xAxis -
                (0.5 * (p.height - 1) * p.pixelMm) * p.yAxis;
     return p;
 }

@@ -5,6 +5,7 @@
 #include "wvc/workstation/NavigationController.h"
 #include "wvc/workstation/PacsDialog.h"
 #include "wvc/workstation/PacsSendDialog.h"
+#include "wvc/workstation/ReadingTools.h"
 #include "wvc/workstation/SceneViewWidget.h"
 #include "wvc/workstation/ServePanel.h"
 #include "wvc/workstation/SliceImageWidget.h"
@@ -72,13 +73,15 @@ WorkstationWindow::WorkstationWindow(QWidget* parent)
     addDockWidget(Qt::RightDockWidgetArea, serve_);
     serve_->hide();
     buildCorrections();
+    reading_ = new ReadingTools(this); // before the menus: File > Export report is its action
     buildMenus();
     statusBar()->addPermanentWidget(position_ = new QLabel(this));
     statusBar()->showMessage(tr("Open a scan or a study folder (File menu)"));
     QSettings settings;
-    preset_ = settings.value("windowLevel", "colon").toString() == "abdomen"
-                  ? WindowLevelPreset::Abdomen
-                  : WindowLevelPreset::Colon;
+    const QString wl = settings.value("windowLevel", "colon").toString();
+    preset_ = wl == "abdomen" ? WindowLevelPreset::Abdomen
+              : wl == "bone"  ? WindowLevelPreset::Bone
+                              : WindowLevelPreset::Colon;
     restoreTransferFunctionPreset();
     connect(navigation_, &NavigationController::stateChanged, this, &WorkstationWindow::refresh);
     connect(navigation_, &NavigationController::passedOver, this, [this](int cameras) {
@@ -186,16 +189,20 @@ void WorkstationWindow::buildMenus() {
     buildNavigateMenu(menuBar()->addMenu(tr("&Navigate")));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(
-        tr("Window/level: &colon (W1500 L-600)"), this,
-        [this] { setPreset(WindowLevelPreset::Colon); }, QKeySequence(Qt::Key_1));
-    view->addAction(
-        tr("Window/level: &abdomen (W400 L40)"), this,
-        [this] { setPreset(WindowLevelPreset::Abdomen); }, QKeySequence(Qt::Key_2));
+    const char* const wl[3][2] = {{"Window/level: &lung, 2D colon reading (W1500 L-600)", "1"},
+                                  {"Window/level: &abdomen (W400 L40)", "2"},
+                                  {"Window/level: &bone (W2000 L500)", "3"}};
+    const WindowLevelPreset presets[3] = {WindowLevelPreset::Colon, WindowLevelPreset::Abdomen,
+                                          WindowLevelPreset::Bone};
+    for (int i = 0; i < 3; ++i)
+        view->addAction(
+            tr(wl[i][0]), this, [this, p = presets[i]] { setPreset(p); }, QKeySequence(wl[i][1]));
     buildLookMenu(view);
     view->addSeparator();
     view->addAction(serve_->toggleViewAction());
     serve_->toggleViewAction()->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
+
+    reading_->buildMenu(menuBar()->addMenu(tr("F&indings")));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Keyboard shortcuts"), this, &WorkstationWindow::showShortcuts,
@@ -226,6 +233,7 @@ void WorkstationWindow::buildFileMenu(QMenu* file) {
         QKeySequence(tr("Ctrl+Alt+E")));
     file->addAction(tr("Send DICOM files to P&ACS..."), this,
                     [this] { PacsSendDialog::chooseAndSend(this); });
+    file->addAction(reading_->reportAction());
     file->addAction(
         tr("Study &information..."), this,
         [this] {
@@ -395,7 +403,7 @@ void WorkstationWindow::onSliceClicked(SliceKind kind, QPointF pixel) {
     const glm::dvec3 world = views_->lastPlane(kind).toWorld(glm::dvec2(pixel.x(), pixel.y()));
     if (corrections_->clickAt(world))
         return;
-    navigation_->jumpTo(views_->nearestCamera(world));
+    reading_->clickSlice(kind, pixel); // the nearest position, turned to face the point
 }
 
 void WorkstationWindow::onOverviewClicked(QPoint pos) {
@@ -425,7 +433,8 @@ void WorkstationWindow::onOverviewClicked(QPoint pos) {
 
 void WorkstationWindow::setPreset(WindowLevelPreset preset) {
     preset_ = preset;
-    QSettings().setValue("windowLevel", preset == WindowLevelPreset::Abdomen ? "abdomen" : "colon");
+    const char* names[3] = {"abdomen", "colon", "bone"};
+    QSettings().setValue("windowLevel", names[static_cast<int>(preset)]);
     if (views_) {
         views_->slices().setPreset(preset);
         refresh(navigation_->state());
@@ -461,8 +470,11 @@ void WorkstationWindow::showShortcuts() {
                                  a->text().remove('&').toHtmlEscaped());
     text += "<tr><td><b>drag</b></td><td>look around (endoscopic) / orbit (overview)</td></tr>"
             "<tr><td><b>right drag, wheel</b></td><td>zoom</td></tr>"
-            "<tr><td><b>click</b></td><td>jump to the nearest centerline position (slices, "
-            "overview)</td></tr></table>";
+            "<tr><td><b>click</b></td><td>the endoscopic view: centre the slices on the wall "
+            "point (or a ruler point); a slice: look at the point from the nearest centerline "
+            "position; the overview: jump to the nearest position</td></tr>"
+            "<tr><td><b>drag, wheel on a slice</b></td><td>window/level, scroll</td></tr>"
+            "<tr><td><b>right click</b></td><td>Mark finding here, ruler</td></tr></table>";
     QMessageBox::information(this, tr("Keyboard shortcuts"), text);
 }
 
@@ -490,6 +502,10 @@ QString WorkstationWindow::studyInfoText() const {
     for (const std::string& note : info.notes)
         text += "\n- " + QString::fromStdString(note);
     return text;
+}
+
+const NavigationState& WorkstationWindow::navigationState() const {
+    return navigation_->state();
 }
 
 void WorkstationWindow::fail(const QString& message) {

@@ -24,6 +24,7 @@ class QDockWidget;
 namespace wvc {
 
 class NavigationController;
+class ReadingTools;
 class SceneViewWidget;
 class SliceImageWidget;
 class StudyOpener;
@@ -56,6 +57,10 @@ public:
     CorrectionsPanel* correctionsPanel() const { return correctionsPanel_; }
     /// The dock of Study information and corrections (File > Study information).
     QDockWidget* studyInfoDock() const { return studyInfoDock_; }
+    /// Findings, ruler, 2D/3D correlation and the report (the Findings menu and panel).
+    ReadingTools* reading() const { return reading_; }
+    /// Renders every view again for the current state (after the marks or the slices changed).
+    void rerender() { refresh(navigationState()); }
     SceneViewWidget* endoscopicWidget() const { return endoscopic_; }
     SceneViewWidget* overviewWidget() const { return overview_; }
     SliceImageWidget* sliceWidget(SliceKind kind) const { return slices_[int(kind)]; }
@@ -101,6 +106,7 @@ private:
     void rebuildRecentMenu();
     void showShortcuts();
     void fail(const QString& message);
+    const NavigationState& navigationState() const;
 
     NavigationController* navigation_;
     StudyOpener* opener_;
@@ -109,6 +115,7 @@ private:
     CorrectionsController* corrections_ = nullptr;
     CorrectionsPanel* correctionsPanel_ = nullptr;
     QDockWidget* studyInfoDock_ = nullptr;
+    ReadingTools* reading_ = nullptr;
     std::unique_ptr<StudyViews> views_;
     SceneViewWidget* endoscopic_ = nullptr;
     SceneViewWidget* overview_ = nullptr;
