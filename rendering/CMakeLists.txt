@@ -15,7 +15,7 @@ endif()
 add_library(wvc_rendering STATIC ${WVC_RENDERING_SOURCES} ${WVC_GLSL_GENERATED})
 target_include_directories(wvc_rendering PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(wvc_rendering PUBLIC wvc_study wvc_core
+target_link_libraries(wvc_rendering PUBLIC wvc_reading wvc_study wvc_core
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
   VTK::RenderingFreeType VTK::RenderingAnnotation VTK::InteractionStyle VTK::ImagingCore
   VTK::FiltersSources VTK::IOImage VTK::IOXML glm::glm)

@@ -128,4 +128,32 @@ CameraPose EndoscopicCamera::pose(const NavigationState& state) const {
     return pose;
 }
 
+NavigationState EndoscopicCamera::aimAt(const NavigationState& from, int index,
+                                        const glm::dvec3& targetMm) const {
+    NavigationState s = from;
+    s.cameraIndex = clampIndex(index);
+    s.yawDeg = s.pitchDeg = 0.0f;
+    s.flipped = false;
+    CameraPose base = pose(s);
+    glm::dvec3 view = glm::normalize(base.focal - base.eye);
+    const glm::dvec3 toTarget = targetMm - base.eye;
+    if (glm::length(toTarget) < kTiny)
+        return s;
+    const glm::dvec3 v = glm::normalize(toTarget);
+    if (glm::dot(v, view) < 0.0) { // behind: flip first, so that the yaw stays small
+        s.flipped = true;
+        base = pose(s);
+        view = glm::normalize(base.focal - base.eye);
+    }
+    // pose() turns view by yaw about up (towards -right), then by pitch towards up:
+    // v = cos(pitch) (cos(yaw) view - sin(yaw) right) + sin(pitch) up.
+    const glm::dvec3 up = base.up;
+    const glm::dvec3 right = glm::normalize(glm::cross(view, up));
+    const double pitch = std::asin(std::clamp(glm::dot(v, up), -1.0, 1.0));
+    const double yaw = std::atan2(-glm::dot(v, right), glm::dot(v, view));
+    s.yawDeg = static_cast<float>(glm::degrees(yaw));
+    s.pitchDeg = std::clamp(static_cast<float>(glm::degrees(pitch)), -kMaxPitchDeg, kMaxPitchDeg);
+    return s;
+}
+
 } // namespace wvc

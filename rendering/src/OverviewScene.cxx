@@ -1,6 +1,7 @@
 #include "wvc/rendering/OverviewScene.h"
 
 #include "wvc/core/Error.h"
+#include "wvc/reading/StudyReading.h"
 #include "wvc/rendering/NavigationMarkColors.h"
 
 #include <vtkActor.h>
@@ -16,6 +17,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <glm/geometric.hpp>
 
@@ -55,22 +57,23 @@ vtkRenderer* OverviewScene::renderer() const {
 }
 
 void OverviewScene::buildSurface() {
-    vtkNew<vtkPolyDataMapper> mapper;
+    surfaceMapper_ = vtkSmartPointer<vtkPolyDataMapper>::New();
+    // Its own copy (sharing points and cells): the unseen colours must not reach the study.
+    surfaceData_ = vtkSmartPointer<vtkPolyData>::New();
     if (study_.surface->GetPointData()->GetNormals()) {
-        mapper->SetInputData(study_.surface);
+        surfaceData_->ShallowCopy(study_.surface);
     } else {
         vtkNew<vtkPolyDataNormals> normals;
         normals->SetInputData(study_.surface);
         normals->SplittingOff();
         normals->ConsistencyOn();
         normals->Update();
-        vtkNew<vtkPolyData> withNormals;
-        withNormals->ShallowCopy(normals->GetOutput());
-        mapper->SetInputData(withNormals);
+        surfaceData_->ShallowCopy(normals->GetOutput());
     }
-    mapper->ScalarVisibilityOff();
+    surfaceMapper_->SetInputData(surfaceData_);
+    surfaceMapper_->ScalarVisibilityOff();
     surface_ = vtkSmartPointer<vtkActor>::New();
-    surface_->SetMapper(mapper);
+    surface_->SetMapper(surfaceMapper_);
     vtkProperty* prop = surface_->GetProperty();
     prop->SetColor(kSurfaceColor[0], kSurfaceColor[1], kSurfaceColor[2]);
     prop->SetAmbient(0.15);
@@ -142,6 +145,56 @@ void OverviewScene::setNavigation(const NavigationState& state) {
     cam->Elevation(state.orbitElevationDeg);
     cam->OrthogonalizeViewUp();
     cam->SetClippingRange(std::max(0.1, distance - 1.5 * radius_), distance + 1.5 * radius_);
+}
+
+void OverviewScene::mapVerticesToElements(const StudyReading& reading) {
+    const vtkIdType n = surfaceData_->GetNumberOfPoints();
+    vertexElement_.assign(static_cast<std::size_t>(n), -1);
+    for (vtkIdType v = 0; v < n; ++v) {
+        double p[3];
+        surfaceData_->GetPoint(v, p);
+        vertexElement_[static_cast<std::size_t>(v)] =
+            reading.elements().nearestElement(glm::dvec3(p[0], p[1], p[2]));
+    }
+    paintedReading_ = &reading;
+}
+
+bool OverviewScene::paintUnseen(const StudyReading& reading, double minIntervalS) {
+    const auto now = std::chrono::steady_clock::now();
+    const std::uint64_t generation = reading.generation();
+    const bool same = paintedReading_ == &reading && surfaceMapper_->GetScalarVisibility();
+    if (same && (generation == paintedGeneration_ ||
+                 std::chrono::duration<double>(now - paintedAt_).count() < minIntervalS))
+        return false;
+    if (paintedReading_ != &reading)
+        mapVerticesToElements(reading);
+    const std::vector<bool> unseen = reading.unseen(vertexElement_);
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetName("wvc_unseen");
+    colours->SetNumberOfComponents(3);
+    colours->SetNumberOfTuples(static_cast<vtkIdType>(unseen.size()));
+    constexpr OverlayColor u = NavigationMarkColors::kUnseenWall;
+    const unsigned char plain[3] = {static_cast<unsigned char>(kSurfaceColor[0] * 255.0 + 0.5),
+                                    static_cast<unsigned char>(kSurfaceColor[1] * 255.0 + 0.5),
+                                    static_cast<unsigned char>(kSurfaceColor[2] * 255.0 + 0.5)};
+    const unsigned char marked[3] = {u.r, u.g, u.b};
+    for (std::size_t v = 0; v < unseen.size(); ++v)
+        colours->SetTypedTuple(static_cast<vtkIdType>(v), unseen[v] ? marked : plain);
+    surfaceData_->GetPointData()->AddArray(colours);
+    surfaceMapper_->SetScalarModeToUsePointFieldData();
+    surfaceMapper_->SelectColorArray("wvc_unseen");
+    surfaceMapper_->SetColorModeToDirectScalars();
+    surfaceMapper_->ScalarVisibilityOn();
+    surfaceData_->Modified();
+    paintedGeneration_ = generation;
+    paintedAt_ = now;
+    return true;
+}
+
+void OverviewScene::clearUnseenPainting() {
+    surfaceMapper_->ScalarVisibilityOff();
+    paintedReading_ = nullptr;
+    vertexElement_.clear();
 }
 
 void OverviewScene::setOpacity(double opacity) {

@@ -5,6 +5,7 @@
 #include "wvc/core/Error.h"
 #include "wvc/rendering/NavigationMarkColors.h"
 #include "wvc/rendering/OverviewScene.h"
+#include "wvc/rendering/ReadingMarker.h"
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
@@ -23,6 +24,8 @@ constexpr OverlayColor kSliceMarkerColor = NavigationMarkColors::kSliceCamera;
 constexpr OverlayColor kOverviewMarkerColor = NavigationMarkColors::kOverviewCamera;
 /// How far behind the wall's depth a centerline point may lie and still count as visible.
 constexpr double kDepthToleranceMm = 0.75;
+/// The overview repaints the unseen wall at most this often while frames come.
+constexpr double kUnseenPaintIntervalS = 0.5;
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) {
@@ -72,6 +75,27 @@ int StudyFrameSource::cameraCount() const {
 
 std::vector<bool> StudyFrameSource::cameraStops() const {
     return camerasInsideLumen(study_); // the worker makes them CenterlineStops
+}
+
+void StudyFrameSource::setReading(StudyReading* reading) {
+    reading_ = reading;
+    if (!reading_)
+        overview_->clearUnseenPainting();
+}
+
+std::optional<ReadingSummary> StudyFrameSource::readingSummary() const {
+    if (!reading_)
+        return std::nullopt;
+    return reading_->summary();
+}
+
+std::optional<NavigationState> StudyFrameSource::missedRegionView(const NavigationState& from) {
+    if (!reading_)
+        return std::nullopt;
+    const std::optional<MissedRegion> region = reading_->takeNextMissedRegion();
+    if (!region || region->cameraIndex < 0)
+        return std::nullopt;
+    return camera_.aimAt(from, region->cameraIndex, region->centerMm);
 }
 
 void StudyFrameSource::setSkipping(bool on) {
@@ -162,6 +186,8 @@ void StudyFrameSource::renderSceneTiles(const NavigationState& state,
     }
     if (over) {
         overview_->setNavigation(state);
+        if (reading_)
+            overview_->paintUnseen(*reading_, kUnseenPaintIntervalS);
         canvas_->place(overview_->renderer(), over->rect);
     } else {
         canvas_->hide(overview_->renderer());
@@ -176,7 +202,14 @@ void StudyFrameSource::renderSceneTiles(const NavigationState& state,
     const auto t1 = Clock::now();
     if (endo) {
         paste(frame.image, endoImage, endo->rect);
-        addEndoscopicCenterline(*endo, frame);
+        // The wvc mapper writes the depth of the first opaque hit; VTK's stock mapper none.
+        std::vector<float> depths;
+        if (endoscopic_->mapperKind() == MapperKind::Wvc)
+            depths = canvas_->readDepths(endo->rect);
+        addEndoscopicCenterline(*endo, depths, frame);
+        if (reading_ && !depths.empty())
+            ReadingMarker::mark(*reading_, endoscopic_->renderer()->GetActiveCamera(),
+                                endo->rect.width, endo->rect.height, depths, state);
     }
     if (over) {
         paste(frame.image, overImage, over->rect);
@@ -185,19 +218,20 @@ void StudyFrameSource::renderSceneTiles(const NavigationState& state,
     frame.composeMs += msSince(t1);
 }
 
-void StudyFrameSource::addEndoscopicCenterline(const Tile& tile, ComposedFrame& frame) {
+void StudyFrameSource::addEndoscopicCenterline(const Tile& tile, const std::vector<float>& wall,
+                                               ComposedFrame& frame) {
     std::vector<glm::dvec3> points;
     points.reserve(study_.path.size());
     for (int i = 0; i < cameraCount(); ++i)
         points.push_back(pathPoint(study_, i));
     vtkCamera* cam = endoscopic_->renderer()->GetActiveCamera();
-    // The wvc mapper writes the depth of the first opaque hit; VTK's stock mapper writes none,
-    // so for it the wall's depth comes from the lumen mask instead.
-    const std::vector<float> depths =
-        endoscopic_->mapperKind() == MapperKind::Wvc
-            ? canvas_->readDepths(tile.rect)
-            : CenterlineVisibility::lumenDepths(points, cam, tile.rect.width, tile.rect.height,
-                                                study_.lumen);
+    // Without the mapper's depths (VTK's stock mapper) the wall's depth comes from the lumen
+    // mask instead.
+    std::vector<float> fromMask;
+    if (wall.empty())
+        fromMask = CenterlineVisibility::lumenDepths(points, cam, tile.rect.width, tile.rect.height,
+                                                     study_.lumen);
+    const std::vector<float>& depths = wall.empty() ? fromMask : wall;
     const auto runs = CenterlineVisibility::visibleRuns(
         points, cam, tile.rect.width, tile.rect.height, depths, kDepthToleranceMm);
     for (const auto& run : runs) {

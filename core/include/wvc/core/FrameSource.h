@@ -6,8 +6,10 @@
 #include "wvc/core/FrameLayout.h"
 #include "wvc/core/NavigationState.h"
 #include "wvc/core/Overlay.h"
+#include "wvc/core/ReadingSummary.h"
 #include "wvc/core/RgbImage.h"
 
+#include <optional>
 #include <vector>
 
 namespace wvc {
@@ -32,6 +34,19 @@ public:
     /// Renders the six views for `state` and composes them for `size` and `mainView`.
     virtual ComposedFrame render(const NavigationState& state, FrameSize size,
                                  ViewType mainView) = 0;
+
+    /// The study's reading (how much wall the frames rendered so far have shown), absent
+    /// where the source keeps none. Thread-safe: the server asks from its render thread.
+    virtual std::optional<ReadingSummary> readingSummary() const { return std::nullopt; }
+    /// The state that shows the next missed region (the largest unseen patch not yet looked
+    /// at: the camera at the centerline position nearest it, turned to face its centre),
+    /// keeping `from`'s direction and zoom; absent when none is left or the source keeps no
+    /// reading. The region counts as looked at from then on. Thread-safe: the server's
+    /// command thread asks.
+    virtual std::optional<NavigationState> missedRegionView(const NavigationState& from) {
+        (void)from;
+        return std::nullopt;
+    }
 };
 
 } // namespace wvc

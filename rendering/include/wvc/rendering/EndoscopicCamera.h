@@ -40,6 +40,10 @@ public:
 
     /// The pose for `state`; the camera index is clamped to the path.
     CameraPose pose(const NavigationState& state) const;
+    /// `from` moved to camera `index` and turned to face `targetMm`: the flip that keeps the
+    /// yaw within +-90 degrees, then yaw and pitch (pitch clamped to +-kMaxPitchDeg); the
+    /// direction and the zoom of `from` stay.
+    NavigationState aimAt(const NavigationState& from, int index, const glm::dvec3& targetMm) const;
 
     int cameraCount() const { return static_cast<int>(points_.size()); }
     /// Unit tangent (rectum to cecum) at a camera position.

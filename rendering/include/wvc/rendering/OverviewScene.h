@@ -17,11 +17,18 @@
 
 #include <vector>
 
+#include <chrono>
+#include <cstdint>
+
 class vtkActor;
+class vtkPolyData;
+class vtkPolyDataMapper;
 class vtkRenderer;
 class vtkSphereSource;
 
 namespace wvc {
+
+class StudyReading;
 
 /// @brief Renderer, actors and camera of the surface overview; projects centerline and camera
 /// position to viewport pixels for the overlays.
@@ -44,6 +51,14 @@ public:
     /// are vectors, not burnt into the image).
     void setPolydataOverlaysVisible(bool visible);
 
+    /// Paints the wall `reading` has not seen in NavigationMarkColors::kUnseenWall (each
+    /// surface vertex takes the mark of the nearest surface element), the rest in the
+    /// surface colour. Repaints only when the marks changed and at least `minIntervalS`
+    /// passed since the last paint. True when it repainted.
+    bool paintUnseen(const StudyReading& reading, double minIntervalS = 0.0);
+    /// Back to the plain surface colour.
+    void clearUnseenPainting();
+
     /// A world point in pixels of a `width` x `height` viewport showing this renderer:
     /// origin top-left, y down, pixel centres at +0.5. Uses the current camera.
     glm::dvec2 project(const glm::dvec3& worldMm, int width, int height) const;
@@ -55,6 +70,7 @@ public:
 private:
     void buildSurface();
     void buildPolydataOverlays();
+    void mapVerticesToElements(const StudyReading& reading);
 
     const Study& study_;
     PatientAxes axes_;
@@ -63,6 +79,12 @@ private:
     glm::dvec3 markerMm_{0.0};
     vtkSmartPointer<vtkRenderer> renderer_;
     vtkSmartPointer<vtkActor> surface_;
+    vtkSmartPointer<vtkPolyData> surfaceData_; ///< the mapper's input (its own point data)
+    vtkSmartPointer<vtkPolyDataMapper> surfaceMapper_;
+    std::vector<int> vertexElement_; ///< per surface vertex: nearest surface element or -1
+    const StudyReading* paintedReading_ = nullptr;
+    std::uint64_t paintedGeneration_ = 0;
+    std::chrono::steady_clock::time_point paintedAt_{};
     vtkSmartPointer<vtkActor> centerline_;
     vtkSmartPointer<vtkActor> marker_;
     vtkSmartPointer<vtkSphereSource> markerSource_;

@@ -13,6 +13,7 @@
 namespace wvc {
 
 class OverviewScene;
+class StudyReading;
 class ViewCanvas;
 
 /// @brief Implements wvc::FrameSource for a study: the endoscopic view (EndoscopicScene), the
@@ -27,6 +28,10 @@ class ViewCanvas;
 /// The endoscopic and overview renderers share one offscreen render window (ViewCanvas), each
 /// on its tile as a viewport, so one OpenGL context and one copy of the volumes serve both
 /// frame sizes and single views. Create and call it on the thread that owns that context.
+///
+/// With a reading (setReading), every endoscopic tile it renders marks the wall it shows
+/// (ReadingMarker, from the same depth buffer as the centerline), and the overview paints
+/// the unseen wall (OverviewScene::paintUnseen, at most twice a second).
 class StudyFrameSource : public FrameSource {
 public:
     using MapperKind = EndoscopicScene::MapperKind;
@@ -41,6 +46,13 @@ public:
     int cameraCount() const override;
     std::vector<bool> cameraStops() const override; ///< camerasInsideLumen(study)
     ComposedFrame render(const NavigationState& state, FrameSize size, ViewType mainView) override;
+    std::optional<ReadingSummary> readingSummary() const override;
+    std::optional<NavigationState> missedRegionView(const NavigationState& from) override;
+
+    /// The reading its frames count towards (nullptr: none, the default). Not owned; it
+    /// must outlive this source or be detached first.
+    void setReading(StudyReading* reading);
+    StudyReading* reading() const { return reading_; }
 
     /// One view alone as a `width` x `height` image (snapshots); overlays in its pixels.
     ComposedFrame renderView(const NavigationState& state, ViewType view, int width, int height);
@@ -65,7 +77,8 @@ private:
                               const std::vector<Tile>& tiles);
     void renderSceneTiles(const NavigationState& state, const std::vector<Tile>& tiles,
                           ComposedFrame& frame);
-    void addEndoscopicCenterline(const Tile& tile, ComposedFrame& frame);
+    void addEndoscopicCenterline(const Tile& tile, const std::vector<float>& depths,
+                                 ComposedFrame& frame);
     void addOverviewOverlays(const Tile& tile, ComposedFrame& frame) const;
     void addSliceMarker(const SlicePlane& plane, const glm::dvec3& cameraMm, const Tile& tile,
                         ComposedFrame& frame) const;
@@ -76,6 +89,7 @@ private:
     std::unique_ptr<EndoscopicScene> endoscopic_;
     std::unique_ptr<OverviewScene> overview_;
     std::unique_ptr<ViewCanvas> canvas_;
+    StudyReading* reading_ = nullptr;
 };
 
 } // namespace wvc
