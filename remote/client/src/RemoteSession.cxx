@@ -25,6 +25,10 @@ RemoteSession::RemoteSession(QObject* parent)
                              .arg(r.seq)
                              .arg(QString::fromStdString(r.text)));
     });
+    connect(connection_, &ViewerConnection::readingStatus, this, [this](const ReadingStatus& s) {
+        reading_ = s;
+        emit readingChanged(s);
+    });
     connect(connection_, &ViewerConnection::failed, this, &RemoteSession::failWith);
     connect(connection_, &ViewerConnection::closed, this, &RemoteSession::closed);
     connect(display_, &DisplayQueue::frameShown, this, &RemoteSession::onFrameShown);
@@ -118,6 +122,14 @@ void RemoteSession::step(int cameraIndex) {
     Command c;
     c.kind = CommandKind::Step;
     c.cameraIndex = cameraIndex;
+    sendCommand(c);
+}
+
+void RemoteSession::nextMissedRegion() {
+    if (!readingAvailable())
+        return;
+    Command c;
+    c.kind = CommandKind::NextMissed;
     sendCommand(c);
 }
 

@@ -42,6 +42,7 @@ void ViewerConnection::open(const ViewerSettings& settings) {
     settings_ = settings;
     if (state_ != State::Idle)
         return fail(ViewerErrorKind::Protocol, "connection opened twice");
+    offerReading_ = settings_.reading;
     state_ = State::Rendering;
     handshakeTimer_.start(settings_.connectTimeoutMs);
     rendering_ = makeSocket();
@@ -132,6 +133,7 @@ void ViewerConnection::onConnected(QTcpSocket* socket) {
         hello.seriesLength = static_cast<std::uint16_t>(
             std::clamp<int>(settings_.seriesLength, 1, kMaxSeriesLength));
         hello.clientName = settings_.clientName.substr(0, kMaxTextBytes);
+        hello.features = offerReading_ ? kFeatureReading : 0;
         sendOn(socket, hello);
     } else {
         sendOn(socket, CommandHello{welcome_.clientId, welcome_.secret});
@@ -191,8 +193,30 @@ void ViewerConnection::onMessage(QTcpSocket* socket, Message&& message) {
         if (outstanding_ == 0)
             replyTimer_.stop();
         emit commandDone(*done);
-    } else if (auto* report = std::get_if<ErrorReport>(&message))
+    } else if (auto* report = std::get_if<ErrorReport>(&message)) {
         emit errorReport(*report);
+    } else if (auto* status = std::get_if<ReadingStatus>(&message)) {
+        if (!offerReading_)
+            return fail(ViewerErrorKind::Protocol,
+                        "reading status from the server, never asked for");
+        emit readingStatus(*status);
+    }
+}
+
+void ViewerConnection::retryWithoutFeatures() {
+    for (QTcpSocket* s : {rendering_, command_})
+        if (s) {
+            s->disconnect(this);
+            s->abort();
+            s->deleteLater();
+        }
+    rendering_ = command_ = nullptr;
+    renderingParser_ = MessageParser(Sender::Server);
+    commandParser_ = MessageParser(Sender::Server);
+    offerReading_ = false;
+    rendering_ = makeSocket();
+    if (rendering_)
+        connectSocket(rendering_);
 }
 
 void ViewerConnection::onRefusal(const Refusal& refusal) {
@@ -200,6 +224,10 @@ void ViewerConnection::onRefusal(const Refusal& refusal) {
     const QString why = QString("%1 refused the connection: %2%3")
                             .arg(serverName(), refusalReasonName(refusal.reason),
                                  text.isEmpty() ? QString() : " (" + text + ")");
+    if (state_ == State::Rendering && offerReading_ &&
+        (refusal.reason == RefusalReason::BadHello ||
+         refusal.reason == RefusalReason::ProtocolViolation))
+        return retryWithoutFeatures(); // a server from before the reading extension
     if (refusal.reason == RefusalReason::VersionMismatch)
         return fail(ViewerErrorKind::VersionMismatch, why);
     fail(ViewerErrorKind::Refused, why);

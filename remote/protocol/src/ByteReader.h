@@ -81,6 +81,9 @@ public:
                                 std::to_string(size_ - pos_) + " bytes after the last field"};
     }
 
+    /// Bytes not read yet (optional trailing fields).
+    std::size_t remaining() const { return size_ - pos_; }
+
 private:
     void need(std::size_t n) const {
         if (n > size_ - pos_)

@@ -73,9 +73,17 @@ std::string commandProblem(const Command& c) {
     case CommandKind::Flip:
     case CommandKind::Refresh:
     case CommandKind::Goodbye:
+    case CommandKind::NextMissed:
         return {};
     }
     return "unknown command kind";
+}
+
+std::string readingStatusProblem(const ReadingStatus& s) {
+    for (float v : {s.seen, s.forward, s.backward})
+        if (!(v >= 0.0f && v <= 1.0f)) // NaN fails too
+            return "seen fraction not in 0..1";
+    return {};
 }
 
 std::string frameProblem(const Frame& f) {

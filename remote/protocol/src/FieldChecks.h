@@ -10,6 +10,8 @@ namespace wvc::protocol {
 
 /// Empty when the Hello's fields are in range, else what is wrong.
 std::string helloProblem(const Hello& h);
+/// Empty when every fraction is a number in 0..1, else what is wrong.
+std::string readingStatusProblem(const ReadingStatus& s);
 /// Empty when the Command's fields (for its kind) are in range, else what is wrong.
 std::string commandProblem(const Command& c);
 /// Empty when the Frame's fields are in range, else what is wrong.

@@ -32,6 +32,8 @@ void writeBody(ByteWriter& w, const Hello& h) {
     writeView(w, h.mainView);
     w.u16(h.seriesLength);
     w.string(h.clientName, kMaxTextBytes);
+    if (h.features != 0) // optional: a Hello without features is byte for byte protocol 1's
+        w.u8(h.features);
 }
 
 void writeBody(ByteWriter& w, const Welcome& m) {
@@ -103,6 +105,7 @@ void writeCommandFields(ByteWriter& w, const Command& c) {
     case CommandKind::Flip:
     case CommandKind::Refresh:
     case CommandKind::Goodbye:
+    case CommandKind::NextMissed:
         break;
     }
 }
@@ -162,6 +165,13 @@ void writeBody(ByteWriter& w, const ErrorReport& e) {
 }
 
 void writeBody(ByteWriter&, const KeepAlive&) {}
+
+void writeBody(ByteWriter& w, const ReadingStatus& s) {
+    check(readingStatusProblem(s), "reading status");
+    w.f32(s.seen);
+    w.f32(s.forward);
+    w.f32(s.backward);
+}
 
 void patchLength(std::vector<std::uint8_t>& out, std::size_t headerAt, std::size_t size) {
     for (int i = 0; i < 4; ++i)

@@ -8,7 +8,7 @@ namespace wvc::protocol {
 namespace {
 constexpr std::array<const char*, kLastCommandKind> kCommandNames = {
     "play",      "pause",      "step",          "direction", "flip",    "main-view", "rotate-drag",
-    "zoom-drag", "frame-size", "series-length", "codec",     "refresh", "goodbye"};
+    "zoom-drag", "frame-size", "series-length", "codec",     "refresh", "goodbye",   "next-missed"};
 } // namespace
 
 const char* commandKindName(CommandKind k) {
@@ -20,8 +20,9 @@ const char* commandKindName(CommandKind k) {
 
 bool Hello::operator==(const Hello& o) const {
     return std::tie(protocolVersion, token, sizeMode, codec, quality, mainView, seriesLength,
-                    clientName) == std::tie(o.protocolVersion, o.token, o.sizeMode, o.codec,
-                                            o.quality, o.mainView, o.seriesLength, o.clientName);
+                    clientName, features) == std::tie(o.protocolVersion, o.token, o.sizeMode,
+                                                      o.codec, o.quality, o.mainView,
+                                                      o.seriesLength, o.clientName, o.features);
 }
 
 bool Welcome::operator==(const Welcome& o) const {
@@ -66,6 +67,10 @@ bool CommandDone::operator==(const CommandDone& o) const {
            std::tie(o.seq, o.kind, o.status, o.framesSent, o.lastFrameIndex, o.cameraIndex,
                     o.direction, o.flipped, o.atEnd, o.mainView, o.sizeMode, o.codec, o.quality,
                     o.seriesLength);
+}
+
+bool ReadingStatus::operator==(const ReadingStatus& o) const {
+    return seen == o.seen && forward == o.forward && backward == o.backward;
 }
 
 bool ErrorReport::operator==(const ErrorReport& o) const {

@@ -49,6 +49,8 @@ Hello readHello(ByteReader& r) {
     h.mainView = readView(r);
     h.seriesLength = r.u16();
     h.clientName = r.string(kMaxTextBytes, "client name");
+    if (r.remaining() > 0) // the optional features byte; unknown bits are ignored
+        h.features = r.u8();
     requireNoProblem(helloProblem(h));
     return h;
 }
@@ -128,6 +130,7 @@ void readCommandFields(ByteReader& r, Command& c) {
     case CommandKind::Flip:
     case CommandKind::Refresh:
     case CommandKind::Goodbye:
+    case CommandKind::NextMissed:
         break;
     }
 }
@@ -234,6 +237,14 @@ Message decodeMessagePayload(MessageType type, ByteReader& r) {
         return readErrorReport(r);
     case MessageType::KeepAlive:
         return KeepAlive{};
+    case MessageType::ReadingStatus: {
+        ReadingStatus s;
+        s.seen = r.f32();
+        s.forward = r.f32();
+        s.backward = r.f32();
+        requireNoProblem(readingStatusProblem(s));
+        return s;
+    }
     }
     throw DecodeFailure{ParseErrorCode::UnknownType, "unknown message type"};
 }

@@ -7,9 +7,9 @@ namespace wvc::protocol {
 namespace {
 constexpr std::array<const char*, kCodecCount> kCodecNames = {"raw", "zlib",   "png", "jpeg",
                                                               "fs",  "fs-png", "ccc", "ccc-zlib"};
-constexpr std::array<const char*, 10> kMessageNames = {
-    "hello",   "welcome", "refusal",      "command-hello", "command-welcome",
-    "command", "frame",   "command-done", "error-report",  "keep-alive"};
+constexpr std::array<const char*, 11> kMessageNames = {
+    "hello", "welcome",      "refusal",      "command-hello", "command-welcome", "command",
+    "frame", "command-done", "error-report", "keep-alive",    "reading-status"};
 } // namespace
 
 const char* messageTypeName(std::uint16_t type) {
@@ -33,6 +33,7 @@ std::uint32_t maxPayloadFor(std::uint16_t type) {
     case MessageType::CommandWelcome:
     case MessageType::CommandDone:
     case MessageType::ErrorReport:
+    case MessageType::ReadingStatus:
         return kMaxHandshakePayload;
     }
     return 0;

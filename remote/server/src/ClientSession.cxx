@@ -4,8 +4,8 @@ namespace wvc {
 
 ClientSession::ClientSession(std::uint32_t id, const protocol::Secret& secret,
                              SessionSettings settings, NavigationState start,
-                             const ServerLimits& limits)
-    : id_(id), secret_(secret), limits_(limits) {
+                             const ServerLimits& limits, std::uint8_t features)
+    : id_(id), secret_(secret), limits_(limits), features_(features) {
     state_.settings = settings;
     state_.planned = start;
     state_.lastRendered = HistoryEntry{start, state_.plannedStateId};

@@ -14,6 +14,7 @@
 #include <deque>
 #include <map>
 #include <mutex>
+#include <optional>
 
 namespace wvc {
 
@@ -63,10 +64,13 @@ struct SessionState {
 /// @brief One client: identity, shared state, and the send backlog used for backpressure.
 class ClientSession {
 public:
+    /// `features`: the Hello's kFeature* bits.
     ClientSession(std::uint32_t id, const protocol::Secret& secret, SessionSettings settings,
-                  NavigationState start, const ServerLimits& limits);
+                  NavigationState start, const ServerLimits& limits, std::uint8_t features = 0);
 
     std::uint32_t id() const { return id_; }
+    /// The client asked for ReadingStatus messages (protocol::kFeatureReading).
+    bool wantsReading() const { return (features_ & protocol::kFeatureReading) != 0; }
     const protocol::Secret& secret() const { return secret_; }
     const ServerLimits& limits() const { return limits_; }
 
@@ -92,6 +96,8 @@ public:
     std::atomic<bool> closed{false};
     /// Frames handed to the network thread for this client (ViewerStatus).
     ViewerTraffic traffic;
+    /// The reading status last sent to this client (render thread only).
+    std::optional<protocol::ReadingStatus> lastReadingSent;
 
     std::int64_t backlog() const { return inFlightBytes.load() + socketBacklog.load(); }
 
@@ -99,6 +105,7 @@ private:
     const std::uint32_t id_;
     const protocol::Secret secret_;
     const ServerLimits limits_;
+    const std::uint8_t features_;
     std::mutex mutex_;
     SessionState state_;
 };

@@ -189,6 +189,22 @@ void CommandPlanner::planStill(SessionState& s, const Command& c) const {
     pushDone(s, c, CommandStatus::Ok);
 }
 
+void CommandPlanner::planNextMissed(SessionState& s, const Command& c) const {
+    if (!reserveFrames(s, c, 1))
+        return;
+    const std::optional<NavigationState> aim = aim_ ? aim_(s.planned) : std::nullopt;
+    if (!aim) { // no reading here, or no missed region left: nothing to show
+        pushDone(s, c, CommandStatus::Rejected);
+        return;
+    }
+    s.planned = *aim;
+    changeState(s);
+    std::vector<FrameJob> frames;
+    frames.push_back(renderJob(s, c, true));
+    pushFrames(s, std::move(frames), s.nextSeriesId++);
+    pushDone(s, c, CommandStatus::Ok);
+}
+
 bool CommandPlanner::applySetting(SessionState& s, const Command& c) const {
     switch (c.kind) {
     case CommandKind::Direction:
@@ -227,6 +243,9 @@ void CommandPlanner::plan(SessionState& s, const Command& c) const {
     case CommandKind::MainView:
     case CommandKind::Refresh:
         planStill(s, c);
+        return;
+    case CommandKind::NextMissed:
+        planNextMissed(s, c);
         return;
     case CommandKind::Goodbye:
         pushDone(s, c, CommandStatus::Ok);

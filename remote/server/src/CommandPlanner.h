@@ -6,14 +6,21 @@
 
 #include "ClientSession.h"
 
+#include <functional>
+#include <optional>
+
 namespace wvc {
 
 /// @brief Plans the frames and results of commands for one session.
 class CommandPlanner {
 public:
+    /// The state that shows the reading's next missed region, from a given state (empty: the
+    /// server keeps no reading). Called on the command thread.
+    using MissedRegionAim = std::function<std::optional<NavigationState>(const NavigationState&)>;
+
     /// Plays and the end-of-path flag move between `stops`; a Step command's index is kept.
-    CommandPlanner(CenterlineStops stops, int maxPendingFrames)
-        : stops_(std::move(stops)), maxPendingFrames_(maxPendingFrames) {}
+    CommandPlanner(CenterlineStops stops, int maxPendingFrames, MissedRegionAim aim = {})
+        : stops_(std::move(stops)), maxPendingFrames_(maxPendingFrames), aim_(std::move(aim)) {}
 
     /// Appends the jobs of `command` to `s.jobs` and updates the planned state/settings.
     void plan(SessionState& s, const protocol::Command& command) const;
@@ -23,6 +30,7 @@ private:
     void planPause(SessionState& s, const protocol::Command& c) const;
     void planDrag(SessionState& s, const protocol::Command& c) const;
     void planStill(SessionState& s, const protocol::Command& c) const;
+    void planNextMissed(SessionState& s, const protocol::Command& c) const;
     bool applySetting(SessionState& s, const protocol::Command& c) const;
     bool reserveFrames(SessionState& s, const protocol::Command& c, std::size_t count) const;
 
@@ -38,6 +46,7 @@ private:
 
     CenterlineStops stops_;
     int maxPendingFrames_;
+    MissedRegionAim aim_;
 };
 
 } // namespace wvc

@@ -5,8 +5,10 @@
 namespace wvc {
 
 CommandProcessor::CommandProcessor(CenterlineStops stops, int maxPendingFrames,
-                                   std::shared_ptr<RenderScheduler> scheduler)
-    : planner_(std::move(stops), maxPendingFrames), scheduler_(std::move(scheduler)) {
+                                   std::shared_ptr<RenderScheduler> scheduler,
+                                   CommandPlanner::MissedRegionAim aim)
+    : planner_(std::move(stops), maxPendingFrames, std::move(aim)),
+      scheduler_(std::move(scheduler)) {
     thread_.setObjectName("wvc-commands");
     anchor_ = new QObject;
     anchor_->moveToThread(&thread_);

@@ -19,7 +19,8 @@ namespace wvc {
 class CommandProcessor {
 public:
     CommandProcessor(CenterlineStops stops, int maxPendingFrames,
-                     std::shared_ptr<RenderScheduler> scheduler);
+                     std::shared_ptr<RenderScheduler> scheduler,
+                     CommandPlanner::MissedRegionAim aim = {});
     ~CommandProcessor();
     CommandProcessor(const CommandProcessor&) = delete;
     CommandProcessor& operator=(const CommandProcessor&) = delete;

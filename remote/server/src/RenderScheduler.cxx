@@ -84,6 +84,21 @@ void RenderScheduler::deliverMessage(ClientSession& session, const protocol::Mes
     deliver_(session.id(), std::move(bytes));
 }
 
+void RenderScheduler::deliverReading(ClientSession& session, const FrameSource& source) {
+    if (!session.wantsReading())
+        return;
+    const std::optional<ReadingSummary> summary = source.readingSummary();
+    if (!summary)
+        return;
+    auto fraction = [](double v) { return static_cast<float>(std::clamp(v, 0.0, 1.0)); };
+    const protocol::ReadingStatus status{fraction(summary->seen), fraction(summary->forward),
+                                         fraction(summary->backward)};
+    if (session.lastReadingSent && *session.lastReadingSent == status)
+        return;
+    session.lastReadingSent = status;
+    deliverMessage(session, status);
+}
+
 void RenderScheduler::process(ClientSession& session, FrameJob& job, FrameSource& source) {
     if (job.kind == FrameJob::Kind::Error) {
         deliverMessage(session, job.error);
@@ -105,6 +120,7 @@ void RenderScheduler::process(ClientSession& session, FrameJob& job, FrameSource
         encoder_.encode(frame, job.meta);
         job.meta.frameIndex = session.commitFrame(job.state, job.meta.stateId);
         deliverMessage(session, job.meta);
+        deliverReading(session, source);
     } catch (const std::exception& e) {
         const std::string text = std::string(e.what()).substr(0, protocol::kMaxTextBytes);
         deliverMessage(session, protocol::ErrorReport{failure, job.meta.commandSeq, text});

@@ -41,6 +41,8 @@ private:
     void process(ClientSession& session, FrameJob& job, FrameSource& source);
     /// Encodes and hands over a message (a Frame is counted in the session's traffic).
     void deliverMessage(ClientSession& session, const protocol::Message& message);
+    /// After a frame: the source's reading, to clients that asked for it, when it changed.
+    void deliverReading(ClientSession& session, const FrameSource& source);
 
     RenderWorker& worker_;
     Deliver deliver_;

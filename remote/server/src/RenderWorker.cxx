@@ -81,6 +81,11 @@ void RenderWorker::createSource(Factory& factory) {
         std::rethrow_exception(failure);
 }
 
+std::optional<NavigationState> RenderWorker::missedRegionView(const NavigationState& from) const {
+    FrameSource* source = live_->source;
+    return source ? source->missedRegionView(from) : std::nullopt;
+}
+
 void RenderWorker::post(Task task) {
     QMetaObject::invokeMethod(
         anchor_,

@@ -49,8 +49,10 @@ StreamServerCore::StreamServerCore(ServerConfig config, RenderWorker& worker, QO
             QMetaObject::invokeMethod(
                 target, [this, id, bytes] { deliver(id, *bytes); }, Qt::QueuedConnection);
         });
-    commands_ = std::make_unique<CommandProcessor>(worker_.stops(), config_.limits.maxPendingFrames,
-                                                   scheduler_);
+    RenderWorker* renderer = &worker_;
+    commands_ = std::make_unique<CommandProcessor>(
+        worker_.stops(), config_.limits.maxPendingFrames, scheduler_,
+        [renderer](const NavigationState& from) { return renderer->missedRegionView(from); });
     QObject::connect(listener_.get(), &QTcpServer::newConnection, owner_,
                      [this] { acceptPending(); });
 }

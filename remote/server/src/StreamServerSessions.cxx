@@ -66,7 +66,7 @@ void StreamServerCore::handleHello(Connection& c, const protocol::Hello& hello) 
     const std::uint32_t id = nextClientId_++;
     const SessionSettings settings = settingsFor(hello);
     auto session = std::make_shared<ClientSession>(id, newSecret(), settings, NavigationState{},
-                                                   config_.limits);
+                                                   config_.limits, hello.features);
     clients_[id] = Client{session, &c, nullptr};
     {
         std::lock_guard<std::mutex> lock(registryMutex_);
@@ -78,7 +78,7 @@ void StreamServerCore::handleHello(Connection& c, const protocol::Hello& hello) 
     log("client " + std::to_string(id) + " connected from " + c.peer() + " (" +
         protocol::codecWireName(settings.codec) + ", " +
         protocol::frameSizeModeName(settings.sizeMode) + ", name '" + printable(hello.clientName) +
-        "')");
+        "'" + (session->wantsReading() ? ", reading status" : "") + ")");
     expectCommandChannel(id);
 }
 

@@ -14,6 +14,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace wvc {
@@ -50,6 +51,9 @@ public:
     void setSeriesLength(int length);
     void setCodec(CodecId codec, int quality);
     void refresh();
+    /// Turns the camera to the reading's next missed region (one still; the command is
+    /// rejected when none is left). Only where readingAvailable().
+    void nextMissedRegion();
     /// Says goodbye and closes; closed() follows.
     void goodbye();
 
@@ -62,6 +66,11 @@ public:
     const protocol::Welcome& welcome() const { return connection_->welcome(); }
     /// The session state from the latest CommandDone.
     const protocol::CommandDone& lastDone() const { return lastDone_; }
+    /// The server keeps a reading for its study and sends its status (known once ready()).
+    bool readingAvailable() const { return connection_->readingOffered(); }
+    /// The latest reading status from the server (none before the first frame, or from a
+    /// server without the reading extension).
+    std::optional<protocol::ReadingStatus> readingStatus() const { return reading_; }
     /// The frame on screen (null before the first).
     DecodedFramePtr currentFrame() const;
     /// Seconds from the first play request to the last play frame shown.
@@ -74,6 +83,8 @@ signals:
     /// Every frame as it arrives, payloads included, before decoding (direct connections).
     void frameArrived(const wvc::protocol::Frame& frame);
     void commandFinished(const wvc::protocol::CommandDone& done);
+    /// The server's reading status changed (coverage of the colon wall).
+    void readingChanged(const wvc::protocol::ReadingStatus& status);
     /// A non-fatal ErrorReport from the server.
     void serverError(const QString& message);
     void playStopped();
@@ -123,6 +134,7 @@ private:
     bool wasIdle_ = true;
     bool failed_ = false;
     int seriesLength_ = protocol::kDefaultSeriesLength;
+    std::optional<protocol::ReadingStatus> reading_;
 };
 
 } // namespace wvc

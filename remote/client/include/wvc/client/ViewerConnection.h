@@ -41,12 +41,16 @@ public:
     const protocol::Welcome& welcome() const { return welcome_; }
     /// Commands sent whose CommandDone has not arrived yet.
     int outstandingCommands() const { return outstanding_; }
+    /// The server sends reading status and takes NextMissed (its Hello offered
+    /// kFeatureReading and was accepted). Known once ready() has come.
+    bool readingOffered() const { return offerReading_; }
 
 signals:
     void ready();
     void frameReceived(std::shared_ptr<wvc::protocol::Frame> frame);
     void commandDone(const wvc::protocol::CommandDone& done);
     void errorReport(const wvc::protocol::ErrorReport& report);
+    void readingStatus(const wvc::protocol::ReadingStatus& status);
     void failed(wvc::ViewerErrorKind kind, const QString& message);
     void closed();
 
@@ -62,6 +66,8 @@ private:
     void sendOn(QTcpSocket* socket, const protocol::Message& message);
     void fail(ViewerErrorKind kind, const QString& message);
     void shutDown();
+    /// An older server refused the Hello with the features byte: connect again without it.
+    void retryWithoutFeatures();
     QString serverName() const;
 
     ViewerSettings settings_;
@@ -76,6 +82,7 @@ private:
     QTimer keepAliveTimer_;
     std::uint32_t nextSeq_ = 1;
     int outstanding_ = 0;
+    bool offerReading_ = false;
 };
 
 } // namespace wvc

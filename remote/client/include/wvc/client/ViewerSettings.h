@@ -44,6 +44,10 @@ struct ViewerSettings {
     /// (pipelined: the server renders the next one right after), instead of after it has been
     /// shown (the paper's client).
     bool pipelined = false;
+    /// Ask the server for its reading status (coverage) and allow "next missed region"
+    /// (protocol::kFeatureReading). A server from before that extension refuses such a
+    /// Hello; the connection then tries once more without it.
+    bool reading = true;
 };
 
 } // namespace wvc

@@ -26,6 +26,8 @@ struct Hello {
     ViewType mainView = ViewType::Endoscopic;
     std::uint16_t seriesLength = kDefaultSeriesLength; ///< 1..kMaxSeriesLength
     std::string clientName;                            ///< free text for logs, <= kMaxTextBytes
+    /// kFeature* bits; 0 leaves the byte off the wire (a Hello as before the extension).
+    std::uint8_t features = 0;
     bool operator==(const Hello& o) const;
 };
 
@@ -77,10 +79,11 @@ enum class CommandKind : std::uint8_t {
     SeriesLength = 10, ///< set the default series length; no frame
     Codec = 11,        ///< set codec and quality; no frame
     Refresh = 12,      ///< render the current state once (the first rendering request)
-    Goodbye = 13       ///< the client leaves; the server closes both channels
+    Goodbye = 13,      ///< the client leaves; the server closes both channels
+    NextMissed = 14    ///< look at the next missed region of the reading; answer one still
 };
 constexpr std::uint8_t kFirstCommandKind = 1;
-constexpr std::uint8_t kLastCommandKind = 13;
+constexpr std::uint8_t kLastCommandKind = 14;
 const char* commandKindName(CommandKind k); ///< "play", "pause", ...
 
 /// @brief A pen position in full-frame pixels.
@@ -182,9 +185,19 @@ struct KeepAlive {
     bool operator==(const KeepAlive&) const { return true; }
 };
 
+/// @brief Server -> client on the rendering channel, only to clients whose Hello had
+/// kFeatureReading: how much of the colon wall the study's reading has seen (fractions 0..1),
+/// sent before the first frame and after every frame that changed it.
+struct ReadingStatus {
+    float seen = 0.0f;     ///< by any frame
+    float forward = 0.0f;  ///< by the forward pass
+    float backward = 0.0f; ///< by the backward pass
+    bool operator==(const ReadingStatus& o) const;
+};
+
 /// @brief Any one message.
 using Message = std::variant<Hello, Welcome, Refusal, CommandHello, CommandWelcome, Command, Frame,
-                             CommandDone, ErrorReport, KeepAlive>;
+                             CommandDone, ErrorReport, KeepAlive, ReadingStatus>;
 /// The header type number of a message.
 MessageType messageTypeOf(const Message& m);
 

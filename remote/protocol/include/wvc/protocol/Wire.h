@@ -30,10 +30,11 @@ enum class MessageType : std::uint16_t {
     Frame = 7,          ///< server -> client, rendering channel
     CommandDone = 8,    ///< server -> client, rendering channel, after a command's frames
     ErrorReport = 9,    ///< server -> client, rendering channel, a non-fatal error
-    KeepAlive = 10      ///< either side, either channel, empty payload
+    KeepAlive = 10,     ///< either side, either channel, empty payload
+    ReadingStatus = 11  ///< server -> client, rendering channel, to clients that asked for it
 };
 constexpr std::uint16_t kFirstMessageType = 1;
-constexpr std::uint16_t kLastMessageType = 10;
+constexpr std::uint16_t kLastMessageType = 11;
 /// Lower-case name of a message type ("hello", "frame", ...), "unknown" otherwise.
 const char* messageTypeName(std::uint16_t type);
 
@@ -50,6 +51,9 @@ constexpr std::size_t kMaxPenPositions = 64; ///< positions in one drag command
 constexpr std::uint16_t kMaxSeriesLength = 64;
 constexpr std::uint16_t kDefaultSeriesLength = 5;
 constexpr std::size_t kSecretBytes = 16;
+/// Hello.features bits: what a client understands beyond protocol 1's first messages.
+/// `kFeatureReading`: ReadingStatus messages and the NextMissed command (docs/PROTOCOL.md).
+constexpr std::uint8_t kFeatureReading = 1;
 /// Largest payload allowed for a message type (0 for an unknown type).
 std::uint32_t maxPayloadFor(std::uint16_t type);
 

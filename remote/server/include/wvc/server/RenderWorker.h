@@ -10,6 +10,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <optional>
 
 class QObject;
 class QThread;
@@ -41,6 +42,9 @@ public:
     const CenterlineStops& stops() const { return stops_; }
     /// True when the worker runs its own thread.
     bool ownsThread() const { return ownThread_ != nullptr; }
+    /// FrameSource::missedRegionView, called on the caller's thread (the FrameSource says
+    /// it is thread-safe); nothing once the source is gone.
+    std::optional<NavigationState> missedRegionView(const NavigationState& from) const;
 
 private:
     void createSource(Factory& factory);
