@@ -5,14 +5,20 @@
 /// wvc distance-field mapper with and without skipping, VTK's stock GPU ray caster and VTK's
 /// fixed-point CPU ray caster (all with the same transfer function and sample distance).
 /// `--wvc-only` leaves VTK's two mappers out (quick skipping measurements).
+/// Beside the skipping frames it measures what marking the seen wall costs (reading the
+/// depth buffer back, and the marks themselves: ReadingMarker into a StudyReading).
 
 #include "BenchRegistry.h"
 
 #include "wvc/core/Error.h"
+#include "wvc/reading/StudyReading.h"
 #include "wvc/rendering/EndoscopicScene.h"
+#include "wvc/rendering/ReadingMarker.h"
 #include "wvc/study/StudyFolder.h"
 
+#include <vtkCamera.h>
 #include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
@@ -47,6 +53,14 @@ struct MapperRun {
     int side = 0;
     int frames = 0;
     double msPerFrame = 0.0;
+};
+
+/// @brief What marking the seen wall cost beside the skipping frames.
+struct MarkingCost {
+    double readbackMs = 0.0; ///< the depth buffer read back (StudyFrameSource reads it anyway)
+    double marksMs = 0.0;    ///< the marks from it
+    int frames = 0;
+    long long wallHits = 0;
 };
 
 EndoscopicBenchOptions parseOptions(int argc, char** argv) {
@@ -148,6 +162,32 @@ BenchView makeView(const wvc::Study& study, Config c, int side) {
     return v;
 }
 
+double msSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+/// Marks what the skipping view just rendered; outside the render's timing.
+void measureMarking(BenchView& v, int cameraIndex, int side, wvc::StudyReading& reading,
+                    MarkingCost& cost) {
+    wvc::NavigationState state;
+    state.cameraIndex = cameraIndex;
+    auto start = std::chrono::steady_clock::now();
+    auto raw = vtkSmartPointer<vtkFloatArray>::New();
+    v.window->GetZbufferData(0, 0, side - 1, side - 1, raw);
+    std::vector<float> depths(static_cast<size_t>(side) * side);
+    for (int row = 0; row < side; ++row) // bottom-up rows to top-down
+        std::copy_n(raw->GetPointer(size_t(row) * side), side,
+                    depths.begin() + static_cast<long>(size_t(side - 1 - row) * side));
+    cost.readbackMs += msSince(start);
+    start = std::chrono::steady_clock::now();
+    const auto r = wvc::ReadingMarker::mark(reading, v.scene->renderer()->GetActiveCamera(), side,
+                                            side, depths, state);
+    cost.marksMs += msSince(start);
+    cost.wallHits += r.wallHits;
+    ++cost.frames;
+}
+
 double renderMs(BenchView& v, int cameraIndex) {
     wvc::NavigationState state;
     state.cameraIndex = cameraIndex;
@@ -199,7 +239,7 @@ void savePng(BenchView& v, const std::string& dir, int side, const std::string& 
 /// All configurations measured frame by frame in turn, so that a busy machine slows them
 /// alike and the ratios stay fair. The CPU mapper renders only every few frames.
 std::vector<MapperRun> measureSide(const wvc::Study& study, const EndoscopicBenchOptions& o,
-                                   int side) {
+                                   int side, wvc::StudyReading& reading, MarkingCost& marking) {
     std::vector<BenchView> views;
     for (Config c : {Config::WvcSkip, Config::WvcNoSkip, Config::VtkGpu, Config::VtkCpu})
         if (!o.wvcOnly || c == Config::WvcSkip || c == Config::WvcNoSkip)
@@ -218,6 +258,8 @@ std::vector<MapperRun> measureSide(const wvc::Study& study, const EndoscopicBenc
                 continue;
             v.totalMs += renderMs(v, path[f]);
             ++v.frames;
+            if (v.config == Config::WvcSkip)
+                measureMarking(v, path[f], side, reading, marking);
         }
         // Outside the timed renders: skipping must not change the image.
         const double psnr = psnrRgb(pixels(views[0].window), pixels(views[1].window));
@@ -250,11 +292,21 @@ int runEndoscopicBench(int argc, char** argv) {
     study.ct->GetDimensions(dims);
     std::printf("endoscopic view, study %s: %dx%dx%d voxels, %zu camera positions\n",
                 o.studyDir.c_str(), dims[0], dims[1], dims[2], study.path.size());
+    wvc::StudyReading reading(study, ""); // not saved: the bench leaves the study alone
     for (int side : {480, 240}) {
-        const std::vector<MapperRun> runs = measureSide(study, o, side);
+        MarkingCost marking;
+        const std::vector<MapperRun> runs = measureSide(study, o, side, reading, marking);
         for (const auto& r : runs)
             printRow(r);
         const double skip = runs[0].msPerFrame;
+        const double n = std::max(1, marking.frames);
+        std::printf("  marking the seen wall at %dx%d: depth read-back %.2f ms + marks %.2f ms "
+                    "per frame (%.0f wall hits a frame) = %.1f %% of the skipping frame "
+                    "(marks alone %.1f %%)\n",
+                    side, side, marking.readbackMs / n, marking.marksMs / n,
+                    double(marking.wallHits) / n,
+                    100.0 * (marking.readbackMs + marking.marksMs) / n / skip,
+                    100.0 * marking.marksMs / n / skip);
         std::printf("  ratios at %dx%d: skipping gain %.2fx (no skip / skip)", side, side,
                     runs[1].msPerFrame / skip);
         if (runs.size() == 4)
