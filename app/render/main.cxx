@@ -1,8 +1,11 @@
 // wvc-render: writes OUT_DIR/frame_%05d.png (index = camera position) for camera positions
 // A to B-1 of a prepared study: one view at WxH, or the composed frame (480x576 or 240x288).
+// The endoscopic frames it renders count towards the study's reading (reading.json), as on
+// the workstation.
 #include "RenderOptions.h"
 
 #include "wvc/core/Error.h"
+#include "wvc/reading/StudyReading.h"
 #include "wvc/rendering/OverlayPainter.h"
 #include "wvc/rendering/RgbImagePng.h"
 #include "wvc/rendering/StudyFrameSource.h"
@@ -40,6 +43,8 @@ void run(const wvc::RenderOptions& o) {
     wvc::StudyFrameSource source(study, o.vtkMapper ? wvc::StudyFrameSource::MapperKind::VtkStock
                                                     : wvc::StudyFrameSource::MapperKind::Wvc);
     source.setSkipping(o.skipping);
+    wvc::StudyReading reading(study, o.studyDir);
+    source.setReading(&reading);
     wvc::NavigationState state;
     state.direction = static_cast<std::int8_t>(o.direction);
     for (int i = o.firstFrame; i < o.endFrame; ++i) {
@@ -49,6 +54,11 @@ void run(const wvc::RenderOptions& o) {
         if (o.overlay)
             wvc::OverlayPainter::paint(frame.image, frame.overlays);
         wvc::RgbImagePng::write(framePath(o.outDir, i), frame.image);
+    }
+    try { // a study folder that cannot be written keeps its old reading; the frames stand
+        reading.save();
+    } catch (const wvc::Error& e) {
+        std::cerr << "wvc-render: the reading was not saved: " << e.what() << "\n";
     }
 }
 

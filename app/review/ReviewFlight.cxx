@@ -84,6 +84,7 @@ ReviewResult ReviewFlight::fly(const std::function<void(const std::string&)>& lo
 }
 
 RgbImage ReviewFlight::overviewUnseen() {
+    source_.setOverviewPaintsUnseen(true);
     source_.overview().paintUnseen(reading_, 0.0);
     return source_
         .renderView(NavigationState{}, ViewType::Overview, options_.width, options_.height)

@@ -8,6 +8,7 @@
 #include "wvc/reading/StudyReading.h"
 #include "wvc/rendering/StudyFrameSource.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>

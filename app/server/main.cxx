@@ -2,6 +2,7 @@
 #include "ServerOptions.h"
 
 #include "wvc/core/Error.h"
+#include "wvc/reading/StudyReading.h"
 #include "wvc/rendering/StudyFrameSource.h"
 #include "wvc/server/RenderWorker.h"
 #include "wvc/server/StreamServer.h"
@@ -10,6 +11,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QSocketNotifier>
+#include <QTimer>
 
 #include <csignal>
 #include <filesystem>
@@ -72,14 +74,26 @@ int run(int argc, char** argv) {
     const wvc::ServerOptions options =
         wvc::ServerOptions::parse(std::vector<std::string>(argv + 1, argv + argc));
     const wvc::Study study = wvc::StudyFolder::read(options.studyDir);
+    // The frames served count towards the study's reading, kept in the study folder.
+    wvc::StudyReading reading(study, options.studyDir);
+    std::cerr << "wvc-server: " << reading.note() << std::endl;
     // The OpenGL context is created, used and destroyed on the render thread only. One probe
     // frame there makes a server that cannot render (no display, no OpenGL 3.2) fail at start
-    // with one line, rather than answer every viewer's command with an error.
-    wvc::RenderWorker worker([&study] {
+    // with one line, rather than answer every viewer's command with an error. The probe is
+    // shown to no one, so the reading is attached after it.
+    wvc::RenderWorker worker([&study, &reading] {
         auto source = std::make_unique<wvc::StudyFrameSource>(study);
         source->render(wvc::NavigationState{}, wvc::FrameSize::Half, wvc::ViewType::Endoscopic);
+        source->setReading(&reading);
         return source;
     });
+    QTimer autosave;
+    QObject::connect(&autosave, &QTimer::timeout, [&reading] {
+        if (!reading.saveIfDue(5.0) && !reading.lastSaveError().empty())
+            std::cerr << "wvc-server: the reading was not saved: " << reading.lastSaveError()
+                      << std::endl;
+    });
+    autosave.start(5000);
     int code = 0;
     {
         wvc::StreamServer server(configFor(options, study), worker);
@@ -88,6 +102,12 @@ int run(int argc, char** argv) {
         std::cout << server.readyLine() << std::endl;
         code = app.exec();
         server.stop();
+        autosave.stop();
+        try {
+            reading.save();
+        } catch (const wvc::Error& e) {
+            std::cerr << "wvc-server: the reading was not saved: " << e.what() << std::endl;
+        }
         flushBriefly(app); // lets the "shutting down" refusals reach the clients
         std::cerr << "wvc-server: stopped" << std::endl;
     }

@@ -20,8 +20,9 @@ namespace wvc {
 namespace {
 
 /// Gaussian blur of the mask before contouring, in voxels: the iso-surface of a raw binary
-/// mask is a chamfered staircase about 8 % larger than the wall; blurred by 0.85 voxel it is
-/// within 0.5 % on spheres of 14 mm and slanted planes (tests/reading).
+/// mask is a chamfered staircase about 8 % larger than the wall; blurred by 0.7 voxel it is
+/// within about 1 % on spheres of 14 mm and slanted planes (tests/reading), and a fold one
+/// voxel thick still shows both its faces (more blur would melt it away).
 constexpr double kBlurVoxels = 0.7;
 constexpr int kMargin = 4; ///< voxels kept around the elements' bounding box
 

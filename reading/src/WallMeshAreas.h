@@ -13,7 +13,7 @@
 
 namespace wvc {
 
-/// @brief Contours the mask, blurred by 0.85 voxel, at half way (vtkFlyingEdges3D, every
+/// @brief Contours the mask, blurred by 0.7 voxel, at half way (vtkFlyingEdges3D, every
 /// voxel) and gives
 /// each triangle's area to the surface element nearest its centroid (`nearest`), with its
 /// normal turned into the lumen (towards `inward(element)`). The triangles cut the voxel

@@ -83,6 +83,12 @@ void StudyFrameSource::setReading(StudyReading* reading) {
         overview_->clearUnseenPainting();
 }
 
+void StudyFrameSource::setOverviewPaintsUnseen(bool on) {
+    paintUnseen_ = on;
+    if (!on)
+        overview_->clearUnseenPainting();
+}
+
 std::optional<ReadingSummary> StudyFrameSource::readingSummary() const {
     if (!reading_)
         return std::nullopt;
@@ -186,7 +192,7 @@ void StudyFrameSource::renderSceneTiles(const NavigationState& state,
     }
     if (over) {
         overview_->setNavigation(state);
-        if (reading_)
+        if (reading_ && paintUnseen_)
             overview_->paintUnseen(*reading_, kUnseenPaintIntervalS);
         canvas_->place(overview_->renderer(), over->rect);
     } else {

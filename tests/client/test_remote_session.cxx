@@ -6,8 +6,12 @@
 
 #include "wvc/client/RemoteSession.h"
 
+#include "wvc/protocol/MessageEncoder.h"
+
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QTcpServer>
+#include <QTcpSocket>
 
 #include <gtest/gtest.h>
 
@@ -193,6 +197,120 @@ TEST(RemoteSession, NoServerFailsFast) {
     session.start(s);
     ASSERT_TRUE(runUntil([&] { return failed; }, 10000));
     EXPECT_EQ(kind, ViewerErrorKind::ServerGone);
+}
+
+TEST(RemoteSession, ShowsTheServersReadingAndAsksForTheNextMissedRegion) {
+    test::ServerFixture server;
+    server.stats()->reading = true;
+    server.stats()->missedLeft = 1;
+    server.stats()->missedCamera = 33;
+    Viewer v(server, rawSettings());
+    std::vector<ReadingStatus> statuses;
+    QObject::connect(&v.session, &RemoteSession::readingChanged,
+                     [&statuses](const ReadingStatus& r) { statuses.push_back(r); });
+    ASSERT_TRUE(v.waitReady()) << v.error.toStdString();
+    EXPECT_TRUE(v.session.readingAvailable());
+    EXPECT_FALSE(v.session.readingStatus().has_value()); // none before the first frame
+    v.session.refresh();
+    ASSERT_TRUE(v.waitIdle());
+    v.session.play(4);
+    ASSERT_TRUE(v.waitIdle());
+    ASSERT_GE(statuses.size(), 5u);
+    EXPECT_GT(statuses.back().seen, statuses.front().seen);
+    ASSERT_TRUE(v.session.readingStatus().has_value());
+    EXPECT_EQ(v.session.readingStatus()->seen, statuses.back().seen);
+    v.session.nextMissedRegion();
+    ASSERT_TRUE(v.waitIdle());
+    EXPECT_EQ(v.shown.back()->info.cameraIndex, 33);
+    EXPECT_EQ(v.session.lastDone().kind, CommandKind::NextMissed);
+    EXPECT_EQ(v.session.lastDone().status, CommandStatus::Ok);
+    v.session.nextMissedRegion(); // none left: rejected, nothing shown
+    ASSERT_TRUE(v.waitIdle());
+    EXPECT_EQ(v.session.lastDone().status, CommandStatus::Rejected);
+    EXPECT_EQ(v.shown.back()->info.cameraIndex, 33);
+}
+
+TEST(RemoteSession, AClientThatDoesNotAskGetsNoReading) {
+    test::ServerFixture server;
+    server.stats()->reading = true;
+    ViewerSettings s = rawSettings();
+    s.reading = false; // what a viewer from before the extension sends
+    Viewer v(server, s);
+    int statuses = 0;
+    QObject::connect(&v.session, &RemoteSession::readingChanged, [&statuses] { ++statuses; });
+    ASSERT_TRUE(v.waitReady()) << v.error.toStdString();
+    EXPECT_FALSE(v.session.readingAvailable());
+    v.session.refresh();
+    ASSERT_TRUE(v.waitIdle());
+    v.session.play(3);
+    ASSERT_TRUE(v.waitIdle());
+    EXPECT_EQ(v.shown.size(), 4u);
+    EXPECT_EQ(statuses, 0);
+    EXPECT_FALSE(v.session.readingStatus().has_value());
+}
+
+/// @brief A server of the first protocol, as far as the handshake: it refuses a Hello with
+/// the features byte (its parser finds a trailing byte) and welcomes one without.
+class FirstProtocolServer {
+public:
+    FirstProtocolServer() {
+        server_.listen(QHostAddress::LocalHost, 0);
+        QObject::connect(&server_, &QTcpServer::newConnection, [this] {
+            while (QTcpSocket* socket = server_.nextPendingConnection()) {
+                auto parser = std::make_shared<MessageParser>(Sender::Client);
+                QObject::connect(socket, &QTcpSocket::readyRead, [this, socket, parser] {
+                    const QByteArray bytes = socket->readAll();
+                    ParseResult r = parser->feed(
+                        reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+                    for (const Message& m : r.messages)
+                        answer(*socket, m);
+                });
+            }
+        });
+    }
+    std::uint16_t port() const { return server_.serverPort(); }
+    std::vector<std::uint8_t> hellosFeatures; ///< the features of each Hello seen
+
+private:
+    void send(QTcpSocket& socket, const Message& m) {
+        const std::vector<std::uint8_t> bytes = MessageEncoder::encode(m);
+        socket.write(reinterpret_cast<const char*>(bytes.data()),
+                     static_cast<qint64>(bytes.size()));
+    }
+    void answer(QTcpSocket& socket, const Message& m) {
+        if (const auto* hello = std::get_if<Hello>(&m)) {
+            hellosFeatures.push_back(hello->features);
+            if (hello->features != 0) {
+                send(socket, Refusal{RefusalReason::ProtocolViolation,
+                                     "trailing bytes: 1 bytes after the last field"});
+                socket.disconnectFromHost();
+                return;
+            }
+            Welcome w;
+            w.clientId = 7;
+            w.cameraCount = 10;
+            send(socket, w);
+        } else if (std::holds_alternative<CommandHello>(m)) {
+            send(socket, CommandWelcome{7});
+        }
+    }
+    QTcpServer server_;
+};
+
+TEST(RemoteSession, AnOlderServerIsAskedAgainWithoutTheFeaturesByte) {
+    FirstProtocolServer old;
+    ViewerSettings s = rawSettings();
+    s.port = old.port();
+    s.token = "t";
+    RemoteSession session;
+    bool failed = false;
+    QObject::connect(&session, &RemoteSession::failed, [&failed] { failed = true; });
+    session.start(s);
+    ASSERT_TRUE(runUntil([&] { return session.isReady() || failed; }));
+    EXPECT_FALSE(failed);
+    EXPECT_EQ(old.hellosFeatures, (std::vector<std::uint8_t>{kFeatureReading, 0}));
+    EXPECT_FALSE(session.readingAvailable());
+    EXPECT_EQ(session.welcome().clientId, 7u);
 }
 
 } // namespace

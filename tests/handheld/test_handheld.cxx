@@ -1,4 +1,5 @@
-/// The handheld window as a user drives it, against a real wvc-server on 127.0.0.1.
+/// The handheld window as a user drives it, against a real wvc-server on 127.0.0.1 serving
+/// its own copy of the small study (so the reading the server keeps there starts empty).
 
 #include "wvc/client/RemoteSession.h"
 #include "wvc/codecs/ImageQuality.h"
@@ -8,9 +9,12 @@
 #include "wvc/widgets/QtImageConversion.h"
 
 #include <QApplication>
+#include <QDir>
+#include <QLabel>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTcpServer>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
 
@@ -27,6 +31,7 @@ QString gStudyDir;
 class HandheldTest : public QObject {
     Q_OBJECT
     QProcess server_;
+    QTemporaryDir scratch_;
     ViewerSettings settings_;
     HandheldWindow* window_ = nullptr;
     std::vector<DecodedFramePtr> shown_;
@@ -55,18 +60,32 @@ class HandheldTest : public QObject {
     }
 
 private slots:
-    void initTestCase() {
-        server_.setProcessChannelMode(QProcess::SeparateChannels);
-        server_.start(qEnvironmentVariable("WVC_BIN_DIR") + "/wvc-server",
-                      {gStudyDir, "--port", "0", "--token", "handheld-test"});
-        QVERIFY(server_.waitForStarted(10000));
-        QTRY_VERIFY_WITH_TIMEOUT(server_.canReadLine() || server_.state() != QProcess::Running,
-                                 60000);
-        const QStringList words = QString::fromUtf8(server_.readLine()).trimmed().split(' ');
+    /// Starts wvc-server on the study copy at `port` (0: any) and reads its ready line.
+    void startServer(QProcess& p, const QString& port = "0") {
+        p.setProcessChannelMode(QProcess::SeparateChannels);
+        p.start(qEnvironmentVariable("WVC_BIN_DIR") + "/wvc-server",
+                {gStudyDir, "--port", port, "--token", "handheld-test"});
+        QVERIFY(p.waitForStarted(10000));
+        QTRY_VERIFY_WITH_TIMEOUT(p.canReadLine() || p.state() != QProcess::Running, 60000);
+        const QStringList words = QString::fromUtf8(p.readLine()).trimmed().split(' ');
         QCOMPARE(words.value(0), QString("listening"));
         const QString addr = words.value(2);
         settings_.host = addr.section(':', 0, 0).toStdString();
         settings_.port = static_cast<std::uint16_t>(addr.section(':', 1).toInt());
+    }
+
+    QString statusLine() const {
+        return window_->controlPanel()->findChild<QLabel*>("status")->text();
+    }
+
+    void initTestCase() {
+        const QString copy = scratch_.filePath("small-study");
+        QVERIFY(QDir().mkpath(copy));
+        for (const QString& name : QDir(gStudyDir).entryList(QDir::Files))
+            if (!name.startsWith("reading."))
+                QVERIFY(QFile::copy(gStudyDir + "/" + name, copy + "/" + name));
+        gStudyDir = copy;
+        startServer(server_);
         settings_.token = "handheld-test";
         settings_.sizeMode = protocol::FrameSizeMode::Full;
         window_ = new HandheldWindow(HandheldWindow::Screen::Vga);
@@ -219,17 +238,11 @@ private slots:
         QVERIFY(probe.listen(QHostAddress::LocalHost, 0));
         const QString port = QString::number(probe.serverPort());
         probe.close();
-        auto startServer = [&](QProcess& p) {
-            p.start(qEnvironmentVariable("WVC_BIN_DIR") + "/wvc-server",
-                    {gStudyDir, "--port", port, "--token", "handheld-test"});
-            QVERIFY(p.waitForStarted(10000));
-            QTRY_VERIFY_WITH_TIMEOUT(p.canReadLine(), 60000);
-        };
+        const ViewerSettings main = settings_;
         QProcess first;
-        startServer(first);
+        startServer(first, port);
         HandheldWindow w;
         ViewerSettings s = settings_;
-        s.port = static_cast<std::uint16_t>(port.toInt());
         std::vector<DecodedFramePtr> frames;
         connect(&w, &HandheldWindow::frameDisplayed, this,
                 [&frames](DecodedFramePtr f) { frames.push_back(f); });
@@ -243,12 +256,74 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(w.message().contains("Reconnecting"), 30000);
         const size_t before = frames.size();
         QProcess second;
-        startServer(second);
+        startServer(second, port);
         QTRY_VERIFY_WITH_TIMEOUT(frames.size() > before, 60000);
         QCOMPARE(frames.back()->info.cameraIndex, 7); // resumed at the frame it was on
         QVERIFY(w.message().isEmpty());
         second.terminate();
         second.waitForFinished(10000);
+        settings_ = main;
+    }
+
+    void theStatusLineShowsCoverageRisingWhilePlaying() {
+        QVERIFY(window_->session()->readingAvailable());
+        QTRY_VERIFY_WITH_TIMEOUT(window_->session()->readingStatus().has_value(), 30000);
+        const float before = window_->session()->readingStatus()->seen;
+        QVERIFY(before > 0.0f);
+        QVERIFY2(statusLine().contains(QString("seen %1 %").arg(100.0 * before, 0, 'f', 1)),
+                 qPrintable(statusLine()));
+        const int start = window_->currentFrame()->info.cameraIndex;
+        auto* play = window_->controlPanel()->findChild<QToolButton*>("play");
+        QTest::mouseClick(play, Qt::LeftButton);
+        QVERIFY(waitForFrame(
+            [start](const DecodedFrame& f) { return f.info.cameraIndex >= start + 10; }, 120000));
+        QTest::mouseClick(play, Qt::LeftButton);
+        waitIdle();
+        const float after = window_->session()->readingStatus()->seen;
+        QVERIFY2(after > before, qPrintable(QString("%1 -> %2").arg(before).arg(after)));
+        QVERIFY(window_->session()->readingStatus()->forward > 0.0f);
+        QVERIFY2(statusLine().contains(QString("seen %1 %").arg(100.0 * after, 0, 'f', 1)),
+                 qPrintable(statusLine()));
+    }
+
+    void theMissedButtonTurnsToTheNextMissedRegion() {
+        auto* missed = window_->controlPanel()->findChild<QToolButton*>("nextMissed");
+        QVERIFY(missed && missed->isEnabled());
+        const float before = window_->session()->readingStatus()->seen;
+        const size_t shownBefore = shown_.size();
+        QTest::mouseClick(missed, Qt::LeftButton);
+        waitIdle();
+        QCOMPARE(window_->session()->lastDone().kind, protocol::CommandKind::NextMissed);
+        QCOMPARE(window_->session()->lastDone().status, protocol::CommandStatus::Ok);
+        QVERIFY(shown_.size() > shownBefore); // one still of the region
+        const DecodedFrame& f = *shown_.back();
+        QVERIFY(f.info.flags & protocol::kFrameStill);
+        QCOMPARE(f.info.cameraIndex, window_->session()->lastDone().cameraIndex);
+        // The region was shown: its frame saw wall no earlier frame had.
+        QTRY_VERIFY_WITH_TIMEOUT(window_->session()->readingStatus()->seen > before, 10000);
+    }
+
+    void coverageIsKeptWhenTheServerStartsAgain() {
+        const float seen = window_->session()->readingStatus()->seen;
+        server_.terminate(); // SIGTERM: the server saves the reading and stops
+        QVERIFY(server_.waitForFinished(30000));
+        QCOMPARE(server_.exitCode(), 0);
+        QVERIFY(QFileInfo::exists(gStudyDir + "/reading.json"));
+        QVERIFY(QFileInfo::exists(gStudyDir + "/reading.marks"));
+        startServer(server_);
+        RemoteSession session;
+        std::vector<protocol::ReadingStatus> statuses;
+        connect(&session, &RemoteSession::readingChanged, this,
+                [&statuses](const protocol::ReadingStatus& r) { statuses.push_back(r); });
+        connect(&session, &RemoteSession::ready, &session, [&session] { session.refresh(); });
+        session.start(settings_);
+        QTRY_VERIFY_WITH_TIMEOUT(!statuses.empty(), 60000);
+        // Its first frame (camera 0, looked at before) adds nothing or a little, never less.
+        QVERIFY2(
+            statuses.front().seen >= seen - 1e-6f && statuses.front().seen < seen + 0.02f,
+            qPrintable(
+                QString("%1 before, %2 after the restart").arg(seen).arg(statuses.front().seen)));
+        session.goodbye();
     }
 
     void cleanupTestCase() {

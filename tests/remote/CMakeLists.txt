@@ -13,6 +13,8 @@ wvc_add_test(NAME test_server_session LABEL remote SOURCES test_server_session.c
   LIBS wvc_server_test_support TIMEOUT 120)
 wvc_add_test(NAME test_server_hostile LABEL remote SOURCES test_server_hostile.cxx
   LIBS wvc_server_test_support TIMEOUT 120)
+wvc_add_test(NAME test_server_reading LABEL remote SOURCES test_server_reading.cxx
+  LIBS wvc_server_test_support TIMEOUT 60)
 wvc_add_test(NAME test_server_viewers LABEL remote SOURCES test_server_viewers.cxx
   LIBS wvc_server_test_support TIMEOUT 60)
 target_include_directories(test_server_viewers PRIVATE ${CMAKE_SOURCE_DIR}/remote/server/src)

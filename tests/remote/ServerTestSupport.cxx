@@ -48,6 +48,24 @@ ComposedFrame FakeFrameSource::render(const NavigationState& state, FrameSize si
     return frame;
 }
 
+std::optional<ReadingSummary> FakeFrameSource::readingSummary() const {
+    if (!stats_->reading)
+        return std::nullopt;
+    const double seen = std::min(1.0, stats_->renders.load() / 100.0);
+    return ReadingSummary{seen, 0.5 * seen, 0.0};
+}
+
+std::optional<NavigationState> FakeFrameSource::missedRegionView(const NavigationState& from) {
+    ++stats_->missedAsked;
+    if (!stats_->reading || stats_->missedLeft.load() <= 0)
+        return std::nullopt;
+    --stats_->missedLeft;
+    NavigationState s = from;
+    s.cameraIndex = stats_->missedCamera;
+    s.yawDeg = 30.0f;
+    return s;
+}
+
 ServerLimits ServerFixture::testLimits() {
     ServerLimits limits;
     limits.handshakeTimeoutMs = 1500;
@@ -175,7 +193,8 @@ bool RawChannel::waitClosed(int timeoutMs, std::optional<Message>* last) {
 }
 
 Welcome TestClient::connect(std::uint16_t port, const std::string& token, std::uint8_t codec,
-                            FrameSizeMode size, const QList<QSslCertificate>& ca) {
+                            FrameSizeMode size, const QList<QSslCertificate>& ca,
+                            std::uint8_t features) {
     Welcome welcome;
     EXPECT_TRUE(rendering.connectTo(port, ca));
     Hello hello;
@@ -183,6 +202,7 @@ Welcome TestClient::connect(std::uint16_t port, const std::string& token, std::u
     hello.codec = codec;
     hello.sizeMode = size;
     hello.clientName = "test";
+    hello.features = features;
     rendering.send(hello);
     std::optional<Message> answer = rendering.next();
     EXPECT_TRUE(answer && std::holds_alternative<Welcome>(*answer));
@@ -208,6 +228,8 @@ std::vector<Frame> TestClient::collect(std::uint32_t seq, CommandDone* done, int
             frames.push_back(std::move(*f));
         else if (auto* e = std::get_if<ErrorReport>(&*m))
             errors.push_back(*e);
+        else if (auto* r = std::get_if<ReadingStatus>(&*m))
+            readings.emplace_back(frames.empty() ? 0u : frames.back().frameIndex, *r);
         else if (auto* d = std::get_if<CommandDone>(&*m); d && d->seq == seq) {
             if (done)
                 *done = *d;

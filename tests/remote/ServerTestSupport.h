@@ -30,6 +30,12 @@ struct FakeStats {
     std::atomic<bool> wrongThread{false};
     std::atomic<int> delayMs{0};
     std::atomic<QThread*> renderThread{nullptr}; ///< where the last frame was rendered
+    /// A fake reading: when on, every frame adds 1 % to "seen" (half of it forward), and
+    /// `missedLeft` missed regions are shown at camera `missedCamera`, yaw 30 degrees.
+    std::atomic<bool> reading{false};
+    std::atomic<int> missedLeft{0};
+    std::atomic<int> missedCamera{0};
+    std::atomic<int> missedAsked{0};
 };
 
 /// @brief FrameSource double: the image encodes the state (red = camera index, green = 255
@@ -41,6 +47,8 @@ public:
     int cameraCount() const override { return cameraCount_; }
     std::vector<bool> cameraStops() const override { return stops_; }
     ComposedFrame render(const NavigationState& state, FrameSize size, ViewType mainView) override;
+    std::optional<ReadingSummary> readingSummary() const override;
+    std::optional<NavigationState> missedRegionView(const NavigationState& from) override;
 
 private:
     int cameraCount_;
@@ -105,13 +113,15 @@ public:
     /// Hello + CommandHello; returns the Welcome (asserts inside on failure).
     protocol::Welcome connect(std::uint16_t port, const std::string& token, std::uint8_t codec = 0,
                               protocol::FrameSizeMode size = protocol::FrameSizeMode::Auto,
-                              const QList<QSslCertificate>& ca = {});
+                              const QList<QSslCertificate>& ca = {}, std::uint8_t features = 0);
     /// Sends a command with the next sequence number; returns that number.
     std::uint32_t send(protocol::Command command);
     /// Frames until the CommandDone of `seq` (ErrorReports are collected in errors).
     std::vector<protocol::Frame> collect(std::uint32_t seq, protocol::CommandDone* done = nullptr,
                                          int timeoutMs = 10000);
     std::vector<protocol::ErrorReport> errors;
+    /// ReadingStatus messages collect() met, and the frame index each followed.
+    std::vector<std::pair<std::uint32_t, protocol::ReadingStatus>> readings;
     RawChannel rendering;
     RawChannel command;
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 
 using namespace wvc::protocol;
 
@@ -189,7 +190,8 @@ TEST(Protocol, HeaderLimitsAreCheckedBeforeThePayload) {
     EXPECT_EQ(parseError(bad, Sender::Client).code, ParseErrorCode::BadMagic);
     EXPECT_EQ(parseError(header(1, 10, 2), Sender::Client).code, ParseErrorCode::BadVersion);
     EXPECT_EQ(parseError(header(0, 0), Sender::Client).code, ParseErrorCode::UnknownType);
-    EXPECT_EQ(parseError(header(11, 0), Sender::Client).code, ParseErrorCode::UnknownType);
+    EXPECT_EQ(parseError(header(12, 0), Sender::Client).code, ParseErrorCode::UnknownType);
+    EXPECT_EQ(parseError(header(11, 12), Sender::Client).code, ParseErrorCode::UnexpectedType);
     EXPECT_EQ(parseError(header(0xffff, 0), Sender::Server).code, ParseErrorCode::UnknownType);
     // Each limit: the largest allowed length is pending, one more is refused at once.
     const std::pair<MessageType, std::uint32_t> limits[] = {
@@ -292,4 +294,45 @@ TEST(Protocol, NamesAndIds) {
     EXPECT_EQ(parseFrameSizeMode("auto"), FrameSizeMode::Auto);
     EXPECT_STREQ(messageTypeName(7), "frame");
     EXPECT_STREQ(commandKindName(CommandKind::Goodbye), "goodbye");
+}
+
+TEST(Protocol, TheReadingExtensionIsCompatible) {
+    // A Hello without features is byte for byte the first protocol's: no trailing byte.
+    Hello plain;
+    plain.token = "t";
+    plain.clientName = "old";
+    Hello asking = plain;
+    asking.features = kFeatureReading;
+    const auto plainBytes = MessageEncoder::encode(plain);
+    const auto askingBytes = MessageEncoder::encode(asking);
+    EXPECT_EQ(askingBytes.size(), plainBytes.size() + 1);
+    EXPECT_EQ(std::vector<std::uint8_t>(askingBytes.begin() + 12, askingBytes.end() - 1),
+              std::vector<std::uint8_t>(plainBytes.begin() + 12, plainBytes.end()));
+    EXPECT_EQ(std::get<Hello>(roundTrip(plain, Sender::Client)).features, 0);
+    EXPECT_EQ(std::get<Hello>(roundTrip(asking, Sender::Client)), asking);
+    Hello future = plain; // bits this server does not know are taken and ignored
+    future.features = 0x81;
+    EXPECT_EQ(std::get<Hello>(roundTrip(future, Sender::Client)).features, 0x81);
+    // More than the one optional byte is still a trailing-bytes error.
+    std::vector<std::uint8_t> two = askingBytes;
+    two.push_back(0);
+    two[8] = static_cast<std::uint8_t>(two[8] + 1);
+    EXPECT_EQ(parseError(two, Sender::Client).code, ParseErrorCode::TrailingBytes);
+
+    const ReadingStatus status{0.941f, 0.766f, 0.5f};
+    EXPECT_EQ(std::get<ReadingStatus>(roundTrip(status, Sender::Server)), status);
+    EXPECT_STREQ(messageTypeName(11), "reading-status");
+    for (float bad : {-0.01f, 1.01f, std::numeric_limits<float>::quiet_NaN()}) {
+        ReadingStatus wrong = status;
+        wrong.backward = bad;
+        EXPECT_THROW(MessageEncoder::encode(wrong), wvc::ProtocolError);
+        std::vector<std::uint8_t> raw = MessageEncoder::encode(status);
+        std::memcpy(raw.data() + 12 + 8, &bad, 4);
+        EXPECT_EQ(parseError(raw, Sender::Server).code, ParseErrorCode::BadField);
+    }
+    Command next;
+    next.kind = CommandKind::NextMissed;
+    next.seq = 8;
+    EXPECT_EQ(std::get<Command>(roundTrip(next, Sender::Client)), next);
+    EXPECT_STREQ(commandKindName(CommandKind::NextMissed), "next-missed");
 }

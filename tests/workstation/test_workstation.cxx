@@ -1,5 +1,7 @@
 /// The workstation as a user drives it: open the study, play, click, export, serve a
-/// headless handheld client, and a screenshot against a baseline.
+/// headless handheld client, read (coverage, missed regions, next missed region, the reading
+/// kept across reopening), and a screenshot against a baseline. It works on its own copy of
+/// the small study, so the reading it keeps there starts empty every run.
 
 #include "wvc/codecs/ImageQuality.h"
 #include "wvc/rendering/ColonTransferFunction.h"
@@ -7,7 +9,9 @@
 #include "wvc/rendering/TransferFunctionPreset.h"
 #include "wvc/study/StudyFolder.h"
 #include "wvc/widgets/QtImageConversion.h"
+#include "wvc/workstation/MissedRegionPanel.h"
 #include "wvc/workstation/NavigationController.h"
+#include "wvc/workstation/ReadingController.h"
 #include "wvc/workstation/SceneViewWidget.h"
 #include "wvc/workstation/ServePanel.h"
 #include "wvc/workstation/SliceImageWidget.h"
@@ -21,6 +25,7 @@
 #include <QDir>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
 #include <QProcess>
 #include <QProgressDialog>
 #include <QPushButton>
@@ -38,7 +43,11 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 using namespace wvc;
 
@@ -82,6 +91,13 @@ private slots:
     void initTestCase() {
         QVERIFY2(StudyFolder::exists(gStudyDir.toStdString()),
                  qPrintable("no study at " + gStudyDir));
+        // A copy: the reading the workstation keeps in the study folder is this run's alone.
+        const QString copy = scratch_.filePath("small-study");
+        QVERIFY(QDir().mkpath(copy));
+        for (const QString& name : QDir(gStudyDir).entryList(QDir::Files))
+            if (!name.startsWith("reading."))
+                QVERIFY(QFile::copy(gStudyDir + "/" + name, copy + "/" + name));
+        gStudyDir = copy;
         QSettings().setValue("serve/port", 0);         // any free port: tests may run in parallel
         QSettings().setValue("serve/codec", "viewer"); // what an earlier run left is not used
         QSettings().setValue("serve/frameSize", "viewer");
@@ -223,6 +239,82 @@ private slots:
                 study.path[0].xyzMm[2] == study.path[lastIndex].xyzMm[2]);
     }
 
+    void coverageRisesWhilePlaying() {
+        ReadingController* reading = window_->readingController();
+        QVERIFY(reading->reading());
+        auto* nav = window_->navigation();
+        const double before = reading->reading()->coverage().seen;
+        QVERIFY(before > 0.0); // what the views showed so far
+        const int from = nav->state().cameraIndex;
+        nav->setSpeed(20.0);
+        nav->setPlaying(true);
+        QTRY_VERIFY_WITH_TIMEOUT(nav->state().cameraIndex >= from + 15, 120000);
+        nav->setPlaying(false);
+        const Coverage after = reading->reading()->coverage();
+        QVERIFY2(after.seen > before, qPrintable(QString("%1 -> %2").arg(before).arg(after.seen)));
+        QVERIFY(after.forward > 0.0);
+        QCOMPARE(after.backward, 0.0); // nothing looked back yet
+        auto* label = window_->findChild<QLabel*>("coverageLabel");
+        QVERIFY(label && label->isVisible());
+        QCOMPARE(label->text(), window_->coverageText());
+        QVERIFY2(label->text().startsWith(QString("Seen %1 %").arg(100.0 * after.seen, 0, 'f', 1)),
+                 qPrintable(label->text()));
+    }
+
+    void missedRegionListFillsLargestFirst() {
+        MissedRegionPanel* panel = window_->missedRegionPanel();
+        QVERIFY(!panel->isVisible());
+        panel->toggleViewAction()->trigger(); // Reading > Missed regions panel
+        QTRY_VERIFY(panel->isVisible());
+        panel->refresh();
+        const std::vector<MissedRegion>& regions = panel->regions();
+        QVERIFY(!regions.empty());
+        for (std::size_t i = 0; i < regions.size(); ++i) {
+            QVERIFY(regions[i].minDiameterMm >= 5.0);
+            QVERIFY(regions[i].maxDiameterMm >= regions[i].minDiameterMm);
+            QVERIFY(regions[i].cameraIndex >= 0);
+            if (i > 0)
+                QVERIFY(regions[i - 1].areaMm2 >= regions[i].areaMm2);
+        }
+        auto* table = panel->findChild<QTableWidget*>("missedRegionTable");
+        QCOMPARE(table->rowCount(), std::min<int>(200, static_cast<int>(regions.size())));
+        QCOMPARE(table->item(0, 0)->text(), QString::number(regions[0].areaMm2, 'f', 0));
+        QCOMPARE(table->item(0, 3)->text(), QString::number(regions[0].cameraIndex));
+    }
+
+    void nextMissedRegionTurnsTheCameraToIt() {
+        StudyReading* reading = window_->readingController()->reading();
+        const std::vector<MissedRegion> regions = window_->missedRegionPanel()->regions();
+        QVERIFY(!regions.empty());
+        const MissedRegion& target = regions.front(); // the largest, not shown yet
+        QVERIFY(target.reviewedFraction < 0.5);
+        const double seenBefore = reading->seenFraction(target);
+        auto* next = window_->findChild<QAction*>("nextMissedRegion");
+        QVERIFY(next && next->isEnabled());
+        QCOMPARE(next->shortcut(), QKeySequence(Qt::Key_N));
+        next->trigger();
+        const NavigationState s = window_->navigation()->state();
+        QCOMPARE(s.cameraIndex, target.cameraIndex);
+        // The endoscopic camera looks at the region's centre (unless the pitch limit held it).
+        vtkCamera* cam = window_->views()->endoscopic().renderer()->GetActiveCamera();
+        double pos[3], dop[3];
+        cam->GetPosition(pos);
+        cam->GetDirectionOfProjection(dop);
+        const glm::dvec3 toCentre =
+            glm::normalize(target.centerMm - glm::dvec3(pos[0], pos[1], pos[2]));
+        const double angle = glm::degrees(std::acos(std::clamp(
+            glm::dot(toCentre, glm::normalize(glm::dvec3(dop[0], dop[1], dop[2]))), -1.0, 1.0)));
+        if (std::abs(s.pitchDeg) < kMaxPitchDeg)
+            QVERIFY2(angle < 1.0, qPrintable(QString("%1 degrees off the centre").arg(angle)));
+        // Showing it marked what the view reached of it, and it is not offered again.
+        QVERIFY(reading->seenFraction(target) > seenBefore);
+        QVERIFY(window_->statusBar()->currentMessage().startsWith("Missed region of"));
+        window_->missedRegionPanel()->refresh();
+        for (const MissedRegion& r : window_->missedRegionPanel()->regions())
+            QVERIFY(glm::distance(r.centerMm, target.centerMm) > 1e-6 || r.reviewedFraction >= 0.5);
+        window_->navigation()->resetView();
+    }
+
     void clickingTheOverviewJumpsToTheNearestPosition() {
         auto* overview = window_->overviewWidget();
         const auto points =
@@ -326,6 +418,7 @@ private slots:
         QVERIFY(codec && size);
         codec->setCurrentIndex(codec->findData("png"));
         size->setCurrentIndex(size->findData("half"));
+        const auto framesBefore = window_->readingController()->reading()->frames();
         QCOMPARE(panel->startServing(), QString());
         QCOMPARE(QSettings().value("serve/codec").toString(), QString("png"));
         QCOMPARE(QSettings().value("serve/frameSize").toString(), QString("half"));
@@ -377,8 +470,40 @@ private slots:
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
         QVERIFY(o.value("frames_received").toInt() >= 20);
+        // The viewer's frames count towards the study's reading, beside the window's own.
+        const auto frames = window_->readingController()->reading()->frames();
+        QVERIFY2(frames[0] >= framesBefore[0] + steps + 20,
+                 qPrintable(QString("%1 -> %2 forward frames, %3 steps")
+                                .arg(framesBefore[0])
+                                .arg(frames[0])
+                                .arg(steps)));
         panel->stopServing();
         QVERIFY(!panel->isServing());
+    }
+
+    void theReadingIsKeptAcrossReopeningAndCanBeReset() {
+        const Coverage before = window_->readingController()->reading()->coverage();
+        const auto framesBefore = window_->readingController()->reading()->frames();
+        QSignalSpy opened(window_, &WorkstationWindow::studyOpened);
+        window_->openPath(gStudyDir); // closing the study saves its reading
+        QVERIFY(opened.wait(60000));
+        QVERIFY(QFileInfo::exists(gStudyDir + "/reading.json"));
+        QVERIFY(QFileInfo::exists(gStudyDir + "/reading.marks"));
+        StudyReading* reopened = window_->readingController()->reading();
+        QVERIFY2(QString::fromStdString(reopened->note()).startsWith("reading restored"),
+                 reopened->note().c_str());
+        // The reopened view may have seen a little more (its first frame), never less.
+        QVERIFY(reopened->coverage().seen >= before.seen - 1e-9);
+        QVERIFY(reopened->coverage().seen < before.seen + 0.02);
+        QVERIFY(std::abs(reopened->coverage().backward - before.backward) < 1e-9);
+        QVERIFY(reopened->frames()[0] >= framesBefore[0]);
+        window_->readingController()->reset();
+        QCOMPARE(reopened->coverage().seen, 0.0);
+        QFile json(gStudyDir + "/reading.json");
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        QCOMPARE(QJsonDocument::fromJson(json.readAll()).object().value("seen").toDouble(), 0.0);
+        window_->navigation()->jumpTo(5);
+        QVERIFY(reopened->coverage().seen > 0.0); // the new reading counts from here
     }
 
     void reopeningAStudyReplacesWhatRendersIt() {
@@ -395,6 +520,8 @@ private slots:
     }
 
     void screenshotMatchesTheBaseline() {
+        window_->missedRegionPanel()->hide();
+        QTest::qWait(600); // the overview repaints the unseen wall at most twice a second
         window_->navigation()->jumpTo(30);
         QTest::qWait(200);
         // The status message names the study's path, which differs between checkouts: mask it.

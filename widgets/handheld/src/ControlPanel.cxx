@@ -28,6 +28,10 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     direction_->setObjectName("direction");
     flip_ = makeButton(this, tr("Flip"), tr("Turn the viewing direction by 180 degrees"));
     flip_->setObjectName("flip");
+    missed_ = makeButton(this, tr("Missed"),
+                         tr("Look at the next region of the colon wall not seen yet"));
+    missed_->setObjectName("nextMissed");
+    missed_->setEnabled(false);
     size_ = new QComboBox(this);
     size_->setObjectName("size");
     size_->addItems({tr("Full"), tr("Half"), tr("Auto")});
@@ -46,7 +50,7 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     row->setSpacing(2);
     for (QWidget* w : {static_cast<QWidget*>(play_), static_cast<QWidget*>(direction_),
                        static_cast<QWidget*>(flip_), static_cast<QWidget*>(size_),
-                       static_cast<QWidget*>(series_)})
+                       static_cast<QWidget*>(series_), static_cast<QWidget*>(missed_)})
         row->addWidget(w);
     auto* column = new QVBoxLayout(this);
     column->setContentsMargins(0, 0, 0, 0);
@@ -57,6 +61,7 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     connect(play_, &QToolButton::clicked, this, [this] { emit playToggled(!playing_); });
     connect(direction_, &QToolButton::clicked, this, [this] { emit directionToggled(!forward_); });
     connect(flip_, &QToolButton::clicked, this, &ControlPanel::flipClicked);
+    connect(missed_, &QToolButton::clicked, this, &ControlPanel::nextMissedClicked);
     connect(size_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
             [this](int i) { emit sizeModeChanged(static_cast<SizeMode>(i)); });
     connect(series_, QOverload<int>::of(&QSpinBox::valueChanged), this,
@@ -85,6 +90,10 @@ void ControlPanel::setSeriesLength(int n) {
 
 void ControlPanel::setStatus(const QString& text) {
     status_->setText(text);
+}
+
+void ControlPanel::setMissedRegionsAvailable(bool available) {
+    missed_->setEnabled(available);
 }
 
 ControlPanel::SizeMode ControlPanel::sizeMode() const {

@@ -74,6 +74,13 @@ void HandheldWindow::wireSession() {
     connect(session_, &RemoteSession::playStopped, this, [this] { panel_->setPlaying(false); });
     connect(session_, &RemoteSession::serverError, this,
             [this](const QString& m) { panel_->setStatus(tr("server: %1").arg(m)); });
+    connect(session_, &RemoteSession::readingChanged, this, [this] { updateStatus(); });
+    connect(session_, &RemoteSession::commandFinished, this,
+            [this](const protocol::CommandDone& done) {
+                if (done.kind == protocol::CommandKind::NextMissed &&
+                    done.status == protocol::CommandStatus::Rejected)
+                    panel_->setStatus(tr("no missed region left to show"));
+            });
 }
 
 void HandheldWindow::wirePanel() {
@@ -91,6 +98,15 @@ void HandheldWindow::wirePanel() {
     connect(panel_, &ControlPanel::flipClicked, this, [this] {
         if (session_ && session_->isReady())
             session_->flip();
+    });
+    connect(panel_, &ControlPanel::nextMissedClicked, this, [this] {
+        if (!session_ || !session_->isReady())
+            return;
+        if (session_->isPlaying()) {
+            session_->pause();
+            panel_->setPlaying(false);
+        }
+        session_->nextMissedRegion();
     });
     connect(panel_, &ControlPanel::sizeModeChanged, this, [this](ControlPanel::SizeMode m) {
         settings_.sizeMode = static_cast<protocol::FrameSizeMode>(m);
@@ -162,6 +178,7 @@ void HandheldWindow::onReady() {
     else
         session_->refresh();
     resume_ = false;
+    panel_->setMissedRegionsAvailable(session_->readingAvailable());
     updateStatus();
 }
 
@@ -212,10 +229,13 @@ void HandheldWindow::updateStatus() {
     const double spanS =
         shownAtMs_.size() > 1 ? (shownAtMs_.back() - shownAtMs_.front()) / 1000.0 : 0.0;
     const double fps = spanS > 0 ? (shownAtMs_.size() - 1) / spanS : 0.0;
-    panel_->setStatus(tr("%1 fps  %2 kB/frame  wait %3 s")
-                          .arg(fps, 0, 'f', 1)
-                          .arg(perFrame / 1024.0, 0, 'f', 1)
-                          .arg(s.meanWaitS(), 0, 'f', 2));
+    QString text = tr("%1 fps  %2 kB/frame  wait %3 s")
+                       .arg(fps, 0, 'f', 1)
+                       .arg(perFrame / 1024.0, 0, 'f', 1)
+                       .arg(s.meanWaitS(), 0, 'f', 2);
+    if (const auto reading = session_->readingStatus())
+        text += tr("  seen %1 %").arg(100.0 * reading->seen, 0, 'f', 1);
+    panel_->setStatus(text);
 }
 
 void HandheldWindow::setRgb565(bool on) {

@@ -35,6 +35,12 @@ public:
     ComposedFrame render(const NavigationState& s, FrameSize size, ViewType main) override {
         return source_.render(s, size, main);
     }
+    std::optional<ReadingSummary> readingSummary() const override {
+        return source_.readingSummary();
+    }
+    std::optional<NavigationState> missedRegionView(const NavigationState& from) override {
+        return source_.missedRegionView(from);
+    }
 
 private:
     FrameSource& source_;

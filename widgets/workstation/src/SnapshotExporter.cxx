@@ -32,6 +32,7 @@ SnapshotExporter::~SnapshotExporter() = default;
 FrameSource* SnapshotExporter::frameSource() {
     if (!frameSource_ && window_->views()) {
         frameSource_ = std::make_unique<StudyFrameSource>(window_->views()->study());
+        frameSource_->setReading(reading_);
         setTransferFunctionPreset(look_);
     }
     return frameSource_.get();
@@ -41,6 +42,12 @@ void SnapshotExporter::setTransferFunctionPreset(TransferFunctionPreset preset) 
     look_ = preset;
     if (frameSource_)
         applyTransferFunctionPreset(*frameSource_->endoscopic().volume()->GetProperty(), preset);
+}
+
+void SnapshotExporter::setReading(StudyReading* reading) {
+    reading_ = reading;
+    if (frameSource_)
+        frameSource_->setReading(reading);
 }
 
 void SnapshotExporter::resetFrameSource() {

@@ -1,6 +1,10 @@
 #include "wvc/workstation/WorkstationWindow.h"
 
+#include "wvc/workstation/MissedRegionPanel.h"
 #include "wvc/workstation/NavigationController.h"
+#include "wvc/workstation/PreparationProgress.h"
+#include "wvc/workstation/ReadingController.h"
+#include "wvc/workstation/RecentStudiesMenu.h"
 #include "wvc/workstation/SceneViewWidget.h"
 #include "wvc/workstation/ServePanel.h"
 #include "wvc/workstation/SliceImageWidget.h"
@@ -20,8 +24,6 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QProgressDialog>
-#include <QPushButton>
 #include <QSettings>
 #include <QSlider>
 #include <QSplitter>
@@ -40,33 +42,19 @@ namespace wvc {
 
 namespace {
 constexpr int kSliceSide = 320;
-const char* const kRecentKey = "recentStudies";
-
-/// What each preparation stage does, in the words of the progress dialog.
-QString stageText(const QString& stage) {
-    if (stage == "load")
-        return QObject::tr("reading the scan");
-    if (stage == "segment")
-        return QObject::tr("finding the colon (segmentation, electronic cleansing)");
-    if (stage == "distance")
-        return QObject::tr("computing the distance field");
-    if (stage == "centerline")
-        return QObject::tr("tracing the centerline from rectum to cecum");
-    if (stage == "surface")
-        return QObject::tr("building the colon surface");
-    return stage;
-}
 } // namespace
 
 WorkstationWindow::WorkstationWindow(QWidget* parent)
     : QMainWindow(parent), navigation_(new NavigationController(this)),
-      opener_(new StudyOpener(this)), exporter_(new SnapshotExporter(this)) {
+      opener_(new StudyOpener(this)), exporter_(new SnapshotExporter(this)),
+      progress_(new PreparationProgress(this)), reading_(new ReadingController(this)) {
     setWindowTitle(tr("wvc workstation"));
     buildViews();
     buildToolBar();
     serve_ = new ServePanel(this);
     addDockWidget(Qt::RightDockWidgetArea, serve_);
     serve_->hide();
+    buildReading();
     buildMenus();
     statusBar()->addPermanentWidget(position_ = new QLabel(this));
     statusBar()->showMessage(tr("Open a scan or a study folder (File menu)"));
@@ -80,12 +68,15 @@ WorkstationWindow::WorkstationWindow(QWidget* parent)
         statusBar()->showMessage(
             tr("Jumped %1 positions outside the lumen (a collapsed segment)").arg(cameras), 4000);
     });
-    connect(opener_, &StudyOpener::progress, this, &WorkstationWindow::onProgress);
+    connect(opener_, &StudyOpener::progress, this,
+            [this](const QString& stage, int index, double fraction) {
+                progress_->update(openingPath_, stage, index, fraction);
+            });
+    connect(progress_, &PreparationProgress::cancelled, opener_, &StudyOpener::cancel);
     connect(opener_, &StudyOpener::opened, this, &WorkstationWindow::showStudy);
     connect(opener_, &StudyOpener::failed, this, &WorkstationWindow::fail);
     connect(opener_, &StudyOpener::cancelled, this, [this] {
-        delete progress_;
-        progress_ = nullptr;
+        progress_->close();
         statusBar()->showMessage(tr("Preparation cancelled"));
     });
     resize(1280, 860);
@@ -95,6 +86,7 @@ WorkstationWindow::~WorkstationWindow() {
     // Children (the serve panel, the exporter) outlive views_; they must not render it.
     serve_->stopServing();
     exporter_->resetFrameSource();
+    reading_->close(); // saved while its study is still open
 }
 
 void WorkstationWindow::buildViews() {
@@ -180,6 +172,8 @@ void WorkstationWindow::buildMenus() {
     buildFileMenu(menuBar()->addMenu(tr("&File")));
     buildNavigateMenu(menuBar()->addMenu(tr("&Navigate")));
 
+    buildReadingMenu(menuBar()->addMenu(tr("&Reading")));
+
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(
         tr("Window/level: &colon (W1500 L-600)"), this,
@@ -203,8 +197,9 @@ void WorkstationWindow::buildFileMenu(QMenu* file) {
     file->addAction(
         tr("Open &folder (DICOM or study)..."), this, [this] { chooseAndOpen(true); },
         QKeySequence(tr("Ctrl+Shift+O")));
-    recentMenu_ = file->addMenu(tr("&Recent studies"));
-    rebuildRecentMenu();
+    recentMenu_ = new RecentStudiesMenu(tr("&Recent studies"), file);
+    file->addMenu(recentMenu_);
+    connect(recentMenu_, &RecentStudiesMenu::chosen, this, &WorkstationWindow::openPath);
     file->addSeparator();
     file->addAction(
         tr("Export &view snapshot..."), exporter_, [this] { exporter_->exportViewSnapshot(); },
@@ -289,39 +284,15 @@ void WorkstationWindow::chooseAndOpen(bool folder) {
     openPath(path);
 }
 
-void WorkstationWindow::onProgress(const QString& stage, int index, double fraction) {
-    if (!progress_) {
-        progress_ = new QProgressDialog(tr("Preparing the study..."), QString(), 0, 500, this);
-        progress_->setObjectName("preparationProgress");
-        // A click cancels, Escape too; an Enter left over from the folder dialog must not.
-        auto* cancel = new QPushButton(tr("Cancel"));
-        cancel->setAutoDefault(false);
-        cancel->setDefault(false);
-        progress_->setCancelButton(cancel);
-        progress_->setWindowTitle(tr("Preparing the study"));
-        progress_->setMinimumDuration(0);
-        progress_->setMinimumWidth(440);
-        progress_->setAutoReset(false); // stays up while the study is written and opened
-        progress_->setAutoClose(false);
-        progress_->setWindowModality(Qt::WindowModal);
-        connect(progress_, &QProgressDialog::canceled, opener_, &StudyOpener::cancel);
-    }
-    const bool done = index == 5 && fraction >= 1.0;
-    progress_->setLabelText(done ? tr("Preparing %1\nWriting the study folder and opening it...")
-                                       .arg(QFileInfo(openingPath_).fileName())
-                                 : tr("Preparing %1\nStage %2 of 5: %3")
-                                       .arg(QFileInfo(openingPath_).fileName())
-                                       .arg(index)
-                                       .arg(stageText(stage)));
-    progress_->setValue(std::max(0, index - 1) * 100 + static_cast<int>(fraction * 100.0));
-}
-
 void WorkstationWindow::showStudy(std::shared_ptr<const Study> study, const QString& folder) {
-    if (progress_) // stays up while the scenes are built, so no moment shows neither
-        progress_->setLabelText(tr("Opening %1...").arg(QFileInfo(folder).fileName()));
-    // The composed-frame renderer and the server borrow the old study: let go of them first.
+    progress_->setText(tr("Opening %1...").arg(QFileInfo(folder).fileName()));
+    // The composed-frame renderer, the server and the reading borrow the old study: let go
+    // of them first (the reading is saved).
     serve_->stopServing();
     exporter_->resetFrameSource();
+    exporter_->setReading(nullptr);
+    missed_->setReading(nullptr);
+    reading_->close();
     endoscopic_->setRenderer(nullptr);
     overview_->setRenderer(nullptr);
     welcome_->hide();
@@ -329,21 +300,24 @@ void WorkstationWindow::showStudy(std::shared_ptr<const Study> study, const QStr
     views_->slices().setPreset(preset_);
     applyTransferFunctionPreset(*views_->endoscopic().volume()->GetProperty(), look_);
     studyFolder_ = folder;
+    reading_->open(views_->study(), folder);
+    exporter_->setReading(reading_->reading());
+    missed_->setReading(reading_->reading());
     endoscopic_->setRenderer(views_->endoscopic().renderer());
     overview_->setRenderer(views_->overview().renderer());
     const int count = views_->study().info.cameraCount;
     slider_->blockSignals(true);
     slider_->setRange(0, std::max(0, count - 1));
     slider_->blockSignals(false);
-    rememberRecent(folder);
+    recentMenu_->remember(folder);
     setWindowTitle(tr("wvc workstation - %1").arg(QFileInfo(folder).fileName()));
-    statusBar()->showMessage(tr("Study %1: %2 camera positions, %3 mm of centerline")
+    statusBar()->showMessage(tr("Study %1: %2 camera positions, %3 mm of centerline; %4")
                                  .arg(folder)
                                  .arg(count)
-                                 .arg(views_->study().info.centerlineLengthMm, 0, 'f', 0));
+                                 .arg(views_->study().info.centerlineLengthMm, 0, 'f', 0)
+                                 .arg(QString::fromStdString(reading_->reading()->note())));
     navigation_->reset(centerlineStops(views_->study()));
-    delete progress_;
-    progress_ = nullptr;
+    progress_->close();
     emit studyOpened(folder);
 }
 
@@ -351,6 +325,7 @@ void WorkstationWindow::refresh(const NavigationState& state) {
     if (!views_)
         return;
     views_->apply(state);
+    reading_->paintOverview(views_->overview());
     for (int i = 0; i < 4; ++i) {
         QPointF marker;
         const QImage img =
@@ -358,7 +333,9 @@ void WorkstationWindow::refresh(const NavigationState& state) {
         slices_[i]->showSlice(img, marker);
     }
     endoscopic_->renderNow();
+    reading_->markEndoscopic(endoscopic_, views_->endoscopic().renderer(), state);
     overview_->renderNow();
+    coverage_->setText(reading_->coverageText());
     slider_->blockSignals(true);
     slider_->setValue(state.cameraIndex);
     slider_->blockSignals(false);
@@ -405,25 +382,6 @@ void WorkstationWindow::setPreset(WindowLevelPreset preset) {
     }
 }
 
-void WorkstationWindow::rememberRecent(const QString& path) {
-    QSettings settings;
-    QStringList recent = settings.value(kRecentKey).toStringList();
-    recent.removeAll(path);
-    recent.prepend(path);
-    while (recent.size() > 8)
-        recent.removeLast();
-    settings.setValue(kRecentKey, recent);
-    rebuildRecentMenu();
-}
-
-void WorkstationWindow::rebuildRecentMenu() {
-    recentMenu_->clear();
-    const QStringList recent = QSettings().value(kRecentKey).toStringList();
-    for (const QString& path : recent)
-        recentMenu_->addAction(path, this, [this, path] { openPath(path); });
-    recentMenu_->setEnabled(!recent.isEmpty());
-}
-
 void WorkstationWindow::showShortcuts() {
     QString text = "<table>";
     for (QAction* menu : menuBar()->actions())
@@ -466,8 +424,7 @@ QString WorkstationWindow::studyInfoText() const {
 }
 
 void WorkstationWindow::fail(const QString& message) {
-    delete progress_;
-    progress_ = nullptr;
+    progress_->close();
     statusBar()->showMessage(message);
     auto* box = new QMessageBox(QMessageBox::Warning, tr("wvc"), message, QMessageBox::Ok, this);
     box->setObjectName("errorMessage");
@@ -479,6 +436,9 @@ void WorkstationWindow::closeEvent(QCloseEvent* event) {
     navigation_->setPlaying(false);
     if (serve_)
         serve_->stopServing();
+    const QString error = reading_->save();
+    if (!error.isEmpty())
+        statusBar()->showMessage(error);
     event->accept();
 }
 

@@ -18,7 +18,7 @@ namespace wvc {
 /// An element is a lumen voxel with at least one non-lumen voxel among its six face
 /// neighbours inside the grid (the grid's own border is not wall) that carries a share of the
 /// wall. The wall's area comes from
-/// the mask's iso-surface at full resolution (blurred by 0.85 voxel, marching cubes half way, every
+/// the mask's iso-surface at full resolution (blurred by 0.7 voxel, marching cubes half way, every
 /// voxel): each triangle's area goes to the element nearest to it, so the elements' areas add up to
 /// the wall's area without the voxel staircase's overcount (4/pi on a cylinder) and a fold's crest
 /// keeps both its faces. Its normal is the area-weighted normal of those triangles, turned

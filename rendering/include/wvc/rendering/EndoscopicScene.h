@@ -42,6 +42,11 @@ public:
     /// overlay vector).
     void setCenterlineVisible(bool on);
     CameraPose pose(const NavigationState& state) const;
+    /// EndoscopicCamera::aimAt: `from` at camera `index`, turned to face `targetMm`.
+    NavigationState aimAt(const NavigationState& from, int index,
+                          const glm::dvec3& targetMm) const {
+        return camera_.aimAt(from, index, targetMm);
+    }
 
     MapperKind mapperKind() const { return kind_; }
     vtkVolume* volume() const; ///< for tests and benchmarks

@@ -30,8 +30,9 @@ class ViewCanvas;
 /// frame sizes and single views. Create and call it on the thread that owns that context.
 ///
 /// With a reading (setReading), every endoscopic tile it renders marks the wall it shows
-/// (ReadingMarker, from the same depth buffer as the centerline), and the overview paints
-/// the unseen wall (OverviewScene::paintUnseen, at most twice a second).
+/// (ReadingMarker, from the same depth buffer as the centerline). Its overview paints the
+/// unseen wall only when asked (setOverviewPaintsUnseen: wvc-review's picture), so that the
+/// composed frames of handhelds and wvc-render do not depend on the reading.
 class StudyFrameSource : public FrameSource {
 public:
     using MapperKind = EndoscopicScene::MapperKind;
@@ -53,6 +54,8 @@ public:
     /// must outlive this source or be detached first.
     void setReading(StudyReading* reading);
     StudyReading* reading() const { return reading_; }
+    /// The overview tile paints the reading's unseen wall (off by default).
+    void setOverviewPaintsUnseen(bool on);
 
     /// One view alone as a `width` x `height` image (snapshots); overlays in its pixels.
     ComposedFrame renderView(const NavigationState& state, ViewType view, int width, int height);
@@ -90,6 +93,7 @@ private:
     std::unique_ptr<OverviewScene> overview_;
     std::unique_ptr<ViewCanvas> canvas_;
     StudyReading* reading_ = nullptr;
+    bool paintUnseen_ = false;
 };
 
 } // namespace wvc

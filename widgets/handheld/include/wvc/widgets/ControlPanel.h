@@ -1,7 +1,7 @@
 #pragma once
 /// @file ControlPanel.h
 /// @brief The handheld's user control panel (paper Fig. 3b): play/pause, navigation direction,
-/// flip view, frame size, series length, and a one-line status.
+/// flip view, frame size, series length, next missed region, and a one-line status.
 
 #include <QWidget>
 
@@ -13,8 +13,9 @@ class QToolButton;
 namespace wvc {
 
 /// @brief Buttons in the paper's order, left to right: play/pause, navigation direction, flip
-/// viewing direction; then frame size (full/half/auto) and series length. Emits what the user
-/// asked; the controller decides and reflects the outcome back through the setters.
+/// viewing direction; then frame size (full/half/auto), series length and "next missed region"
+/// (enabled where the server keeps a reading). Emits what the user asked; the controller
+/// decides and reflects the outcome back through the setters.
 class ControlPanel : public QWidget {
     Q_OBJECT
 public:
@@ -26,6 +27,8 @@ public:
     void setSizeMode(SizeMode mode);
     void setSeriesLength(int n);
     void setStatus(const QString& text);
+    /// Enables "next missed region" (the server keeps a reading of its study).
+    void setMissedRegionsAvailable(bool available);
     bool isPlaying() const { return playing_; }
     bool isForward() const { return forward_; }
     SizeMode sizeMode() const;
@@ -37,11 +40,13 @@ signals:
     void flipClicked();
     void sizeModeChanged(wvc::ControlPanel::SizeMode mode);
     void seriesLengthChanged(int n);
+    void nextMissedClicked();
 
 private:
     QToolButton* play_;
     QToolButton* direction_;
     QToolButton* flip_;
+    QToolButton* missed_;
     QComboBox* size_;
     QSpinBox* series_;
     QLabel* status_;

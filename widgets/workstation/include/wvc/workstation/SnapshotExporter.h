@@ -18,6 +18,7 @@ namespace wvc {
 
 class FrameSource;
 class StudyFrameSource;
+class StudyReading;
 class WorkstationWindow;
 
 /// @brief Writes PNGs of the workstation's views. The interactive slots ask for names with
@@ -46,6 +47,9 @@ public:
     void resetFrameSource();
     /// The endoscopic look of the composed frames (and so of the viewers' frames).
     void setTransferFunctionPreset(TransferFunctionPreset preset);
+    /// The reading the composed frames (exports, handheld viewers) count towards; nullptr:
+    /// none. Not owned.
+    void setReading(StudyReading* reading);
 
 public slots:
     void exportViewSnapshot();
@@ -60,6 +64,7 @@ private:
     WorkstationWindow* window_;
     std::unique_ptr<StudyFrameSource> frameSource_;
     TransferFunctionPreset look_ = TransferFunctionPreset::ColonWall;
+    StudyReading* reading_ = nullptr;
 };
 
 } // namespace wvc

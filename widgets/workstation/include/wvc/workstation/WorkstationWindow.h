@@ -16,19 +16,23 @@ class QAction;
 class QActionGroup;
 class QLabel;
 class QMenu;
-class QProgressDialog;
 class QSlider;
 class QDoubleSpinBox;
 
 namespace wvc {
 
+class MissedRegionPanel;
 class NavigationController;
+class PreparationProgress;
+class ReadingController;
+class RecentStudiesMenu;
 class SceneViewWidget;
 class SliceImageWidget;
 class StudyOpener;
 class StudyViews;
 class SnapshotExporter;
 class ServePanel;
+struct MissedRegion;
 struct NavigationState;
 
 /// @brief Main window of wvc-workstation.
@@ -52,6 +56,14 @@ public:
     SceneViewWidget* overviewWidget() const { return overview_; }
     SliceImageWidget* sliceWidget(SliceKind kind) const { return slices_[int(kind)]; }
     QString studyFolder() const { return studyFolder_; }
+    /// The open study's reading (coverage, missed regions), saved in its study folder.
+    ReadingController* readingController() const { return reading_; }
+    MissedRegionPanel* missedRegionPanel() const { return missed_; }
+    /// The status bar's coverage: "Seen 42.1 % of the wall (forward ..., backward ...)".
+    QString coverageText() const;
+    /// Reading > Next missed region (N): turns the camera to the largest missed region not
+    /// shown yet; false when none is left.
+    bool showNextMissedRegion();
     /// File > Study information: the open study's grid, centerline and what preparation
     /// decided (study.json "notes": regions kept, lungs dropped, cleansing, gaps bridged).
     QString studyInfoText() const;
@@ -77,15 +89,18 @@ private:
     void buildToolBar();
     void showStudy(std::shared_ptr<const Study> study, const QString& folder);
     void refresh(const NavigationState& state);
-    void onProgress(const QString& stage, int index, double fraction);
+
     void onSliceClicked(SliceKind kind, QPointF pixel);
     void onOverviewClicked(QPoint pos);
     void chooseAndOpen(bool folder);
     void setPreset(WindowLevelPreset preset);
     void buildLookMenu(QMenu* view);
     void restoreTransferFunctionPreset(); ///< from QSettings, ColonWall by default
-    void rememberRecent(const QString& path);
-    void rebuildRecentMenu();
+    void buildReading();
+    void buildReadingMenu(QMenu* menu);
+    void lookAtRegion(const MissedRegion& region);
+    void updateReadingViews();
+    void confirmResetReading();
     void showShortcuts();
     void fail(const QString& message);
 
@@ -100,8 +115,11 @@ private:
     QSlider* slider_ = nullptr;
     QDoubleSpinBox* speed_ = nullptr;
     QLabel* position_ = nullptr;
-    QMenu* recentMenu_ = nullptr;
-    QProgressDialog* progress_ = nullptr;
+    RecentStudiesMenu* recentMenu_ = nullptr;
+    PreparationProgress* progress_;
+    ReadingController* reading_;
+    MissedRegionPanel* missed_ = nullptr;
+    QLabel* coverage_ = nullptr; ///< the status bar's coverage
     QString studyFolder_;
     WindowLevelPreset preset_ = WindowLevelPreset::Colon;
     TransferFunctionPreset look_ = TransferFunctionPreset::ColonWall;
