@@ -73,6 +73,8 @@ int run(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     const wvc::ServerOptions options =
         wvc::ServerOptions::parse(std::vector<std::string>(argv + 1, argv + argc));
+    if (options.help) // parse printed the usage
+        return 0;
     const wvc::Study study = wvc::StudyFolder::read(options.studyDir);
     // The frames served count towards the study's reading, kept in the study folder.
     wvc::StudyReading reading(study, options.studyDir);
@@ -117,13 +119,6 @@ int run(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "-h" || a == "--help") {
-            std::cout << wvc::ServerOptions::usage() << "\n";
-            return 0;
-        }
-    }
     try {
         return run(argc, argv);
     } catch (const wvc::Error& e) {
