@@ -60,8 +60,12 @@ std::vector<MissedRegion> MissedRegionFinder::find(const SeenMarks& marks,
         if (area >= minArea) {
             measure(region, marks);
             const double depth = depthToEdge(region, inPatch, patchId, distance);
+            // The thickness along the wall, but no more than the outline's smallest width: a
+            // patch that wraps around the colon (a whole loop) is as thick as it is long.
             if (depth >= 0.0)
-                region.minDiameterMm = 2.0 * depth + elements_.elementSizeMm();
+                region.minDiameterMm =
+                    std::min(region.minDiameterMm, 2.0 * depth + elements_.elementSizeMm());
+            region.maxDiameterMm = std::max(region.maxDiameterMm, region.minDiameterMm);
             if (region.minDiameterMm >= minDiameterMm) {
                 region.cameraIndex = viewpoint(region.centerMm);
                 regions.push_back(std::move(region));
@@ -93,7 +97,7 @@ void MissedRegionFinder::measure(MissedRegion& region, const SeenMarks& marks) c
     region.reviewedFraction = region.areaMm2 > 0.0 ? reviewed / region.areaMm2 : 0.0;
     const PatchGeometry g = PatchGeometry::of(points, weights);
     const double size = elements_.elementSizeMm();
-    region.minDiameterMm = g.minWidth + size; // replaced by the thickness where it has an edge
+    region.minDiameterMm = g.minWidth + size; // at most; the thickness where it has an edge
     region.maxDiameterMm = g.maxWidth + size;
     double best = std::numeric_limits<double>::max();
     for (std::size_t i = 0; i < points.size(); ++i) {

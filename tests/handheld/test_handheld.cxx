@@ -267,6 +267,9 @@ private slots:
 
     void theStatusLineShowsCoverageRisingWhilePlaying() {
         QVERIFY(window_->session()->readingAvailable());
+        // Far along the colon, where no frame has looked yet.
+        window_->session()->step(window_->session()->welcome().cameraCount / 2);
+        waitIdle();
         QTRY_VERIFY_WITH_TIMEOUT(window_->session()->readingStatus().has_value(), 30000);
         const float before = window_->session()->readingStatus()->seen;
         QVERIFY(before > 0.0f);

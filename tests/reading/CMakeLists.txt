@@ -17,3 +17,11 @@ if(TARGET wvc_rendering)
   vtk_module_autoinit(TARGETS test_reading_tube MODULES VTK::RenderingOpenGL2
     VTK::RenderingVolumeOpenGL2)
 endif()
+
+if(TARGET wvc_rendering)
+  wvc_add_test(NAME test_reading_kissing LABEL render TIMEOUT 120
+    SOURCES test_reading_kissing.cxx KissingLoopStudy.cxx
+    LIBS wvc_rendering GTest::gtest_main)
+  vtk_module_autoinit(TARGETS test_reading_kissing MODULES VTK::RenderingOpenGL2
+    VTK::RenderingVolumeOpenGL2)
+endif()

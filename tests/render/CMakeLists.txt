@@ -34,3 +34,10 @@ if(TARGET wvc-render)
   set_tests_properties(test_wvc_render_cli PROPERTIES FIXTURES_REQUIRED small_study)
   add_dependencies(test_wvc_render_cli wvc-render)
 endif()
+
+if(TARGET wvc-review)
+  wvc_add_test(NAME test_wvc_review_cli LABEL app SOURCES test_wvc_review_cli.cxx
+    LIBS wvc_render_test_support nlohmann_json::nlohmann_json GTest::gtest_main TIMEOUT 300)
+  set_tests_properties(test_wvc_review_cli PROPERTIES FIXTURES_REQUIRED small_study)
+  add_dependencies(test_wvc_review_cli wvc-review)
+endif()

@@ -17,10 +17,12 @@ namespace wvc {
 struct MissedRegion {
     double areaMm2 = 0.0;
     /// Thickness: the diameter of the largest disc the patch holds (twice the largest
-    /// distance, along the wall, from a patch element to the patch's edge, plus one element).
+    /// distance, along the wall, from a patch element to the patch's edge, plus one
+    /// element), but no more than the smallest width of its outline seen face-on (a patch
+    /// that wraps around the colon has edges only at its ends).
     double minDiameterMm = 0.0;
     /// Extent: the diameter of the patch's outline seen face-on (projected onto its
-    /// best-fitting plane), plus one element.
+    /// best-fitting plane), plus one element (and at least the smallest diameter).
     double maxDiameterMm = 0.0;
     glm::dvec3 centerMm{0.0}; ///< the patch element nearest the patch's area centroid
     int centerElement = -1;
