@@ -252,7 +252,11 @@ int runEndoscopicBench(int argc, char** argv) {
     study.ct->GetDimensions(dims);
     std::printf("endoscopic view, study %s: %dx%dx%d voxels, %zu camera positions\n",
                 o.studyDir.c_str(), dims[0], dims[1], dims[2], study.path.size());
+    const auto built = std::chrono::steady_clock::now();
     wvc::StudyReading reading(study, ""); // not saved: the bench leaves the study alone
+    std::printf("  reading: %d surface elements, %.0f mm2 of wall, built in %.2f s\n",
+                reading.elements().count(), reading.elements().totalAreaMm2(),
+                msSince(built) / 1000.0);
     for (int side : {480, 240}) {
         MarkingCost marking;
         const std::vector<MapperRun> runs = measureSide(study, o, side, reading, marking);
