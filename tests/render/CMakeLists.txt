@@ -21,7 +21,7 @@ target_link_libraries(wvc_render_test_support PUBLIC wvc_rendering wvc_study VTK
 set(render_tests test_render_geometry test_render_compose test_render_baselines)
 foreach(t IN LISTS render_tests)
   wvc_add_test(NAME ${t} LABEL render SOURCES ${t}.cxx
-    LIBS wvc_render_test_support GTest::gtest_main TIMEOUT 120)
+    LIBS wvc_render_test_support nlohmann_json::nlohmann_json GTest::gtest_main TIMEOUT 120)
   set_tests_properties(${t} PROPERTIES FIXTURES_REQUIRED small_study)
 endforeach()
 
@@ -30,7 +30,7 @@ wvc_add_test(NAME test_overlay_painter LABEL unit SOURCES test_overlay_painter.c
 
 if(TARGET wvc-render)
   wvc_add_test(NAME test_wvc_render_cli LABEL app SOURCES test_wvc_render_cli.cxx
-    LIBS wvc_render_test_support GTest::gtest_main TIMEOUT 120)
+    LIBS wvc_render_test_support nlohmann_json::nlohmann_json GTest::gtest_main TIMEOUT 120)
   set_tests_properties(test_wvc_render_cli PROPERTIES FIXTURES_REQUIRED small_study)
   add_dependencies(test_wvc_render_cli wvc-render)
 endif()

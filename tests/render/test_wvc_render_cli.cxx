@@ -1,10 +1,12 @@
-// wvc-render on the small phantom study: the expected files for a small range, and one clear
-// stderr line with exit code 2 for bad arguments.
+// wvc-render on a copy of the small phantom study: the expected files for a small range, the
+// endoscopic frames counted towards the study's reading, and one clear stderr line with exit
+// code 2 for bad arguments.
 #include "RenderTestSupport.h"
 
 #include "wvc/rendering/RgbImagePng.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -56,7 +58,12 @@ protected:
                          << "): run the small_study fixture";
         scratch_ = RenderTestSupport::scratchDir(
             "cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        study_ = RenderTestSupport::smallStudyDir();
+        // A copy: the reading wvc-render keeps in the study folder is this test's alone.
+        study_ = scratch_ + "/study";
+        fs::create_directories(study_);
+        for (const auto& e : fs::directory_iterator(RenderTestSupport::smallStudyDir()))
+            if (e.path().filename().string().rfind("reading.", 0) != 0)
+                fs::copy(e.path(), fs::path(study_) / e.path().filename());
     }
     std::string scratch_, study_;
 };
@@ -84,6 +91,34 @@ TEST_F(WvcRenderCli, WritesOneFramePerCameraPosition) {
     const wvc::RgbImage frame = wvc::RgbImagePng::read(composed + "/frame_00001.png");
     EXPECT_EQ(frame.width, 240);
     EXPECT_EQ(frame.height, 288);
+}
+
+nlohmann::json readingOf(const std::string& study) {
+    std::ifstream in(fs::path(study) / "reading.json");
+    return nlohmann::json::parse(in, nullptr, false);
+}
+
+TEST_F(WvcRenderCli, EndoscopicFramesCountTowardsTheStudysReading) {
+    const std::string out = scratch_ + "/endo";
+    RunResult r = runRender(study_ + " --view axial --frames 0:2 --size 48x48 -o " + out, scratch_);
+    ASSERT_EQ(r.exitCode, 0) << (r.stderrLines.empty() ? "" : r.stderrLines[0]);
+    nlohmann::json j = readingOf(study_);
+    ASSERT_TRUE(j.is_object()); // saved, but a slice shows no wall
+    EXPECT_EQ(j["seen"].get<double>(), 0.0);
+    r = runRender(study_ + " --view endoscopic --frames 0:3 --size 48x48 -o " + out, scratch_);
+    ASSERT_EQ(r.exitCode, 0) << (r.stderrLines.empty() ? "" : r.stderrLines[0]);
+    j = readingOf(study_);
+    EXPECT_EQ(j["frames"]["forward"].get<int>(), 3);
+    const double seen = j["seen"];
+    EXPECT_GT(seen, 0.0);
+    EXPECT_EQ(j["seen_forward"].get<double>(), seen);
+    // A second run goes on with the reading the first one saved.
+    r = runRender(study_ + " --view endoscopic --frames 40:42 --size 48x48 -o " + out, scratch_);
+    ASSERT_EQ(r.exitCode, 0) << (r.stderrLines.empty() ? "" : r.stderrLines[0]);
+    j = readingOf(study_);
+    EXPECT_EQ(j["frames"]["forward"].get<int>(), 5);
+    EXPECT_GT(j["seen"].get<double>(), seen);
+    EXPECT_TRUE(fs::exists(fs::path(study_) / "reading.marks"));
 }
 
 TEST_F(WvcRenderCli, RefusesBadArgumentsWithOneLine) {
