@@ -7,6 +7,10 @@
 namespace wvc {
 
 namespace {
+/// After the listed regions, the missed-region pass turns to thinner unseen patches down to
+/// this smallest diameter (a small polyp, or a larger one seen edge-on, may still hide there).
+constexpr double kThinPatchMm = 2.0;
+
 std::string percent(double fraction) {
     char text[32];
     std::snprintf(text, sizeof text, "%.2f %%", 100.0 * fraction);
@@ -54,6 +58,28 @@ int ReviewFlight::flyMissedRegions(int frameBudget) {
     return frames;
 }
 
+int ReviewFlight::flyThinPatches(int frameBudget) {
+    NavigationState state;
+    state.viewAngleDeg = options_.fovDeg;
+    int frames = 0;
+    while (frames < frameBudget) {
+        std::optional<NavigationState> view;
+        for (const MissedRegion& r : reading_.findRegions(kThinPatchMm)) {
+            if (r.reviewedFraction >= 0.5)
+                continue;
+            reading_.markReviewed(r); // offered once, like a listed region
+            if ((view = source_.regionView(state, r)))
+                break;
+        }
+        if (!view)
+            break;
+        state = *view;
+        render(state);
+        ++frames;
+    }
+    return frames;
+}
+
 ReviewResult ReviewFlight::fly(const std::function<void(const std::string&)>& log) {
     ReviewResult r;
     r.surfaceAreaMm2 = reading_.coverage().surfaceAreaMm2;
@@ -70,14 +96,18 @@ ReviewResult ReviewFlight::fly(const std::function<void(const std::string&)>& lo
     r.patches = *reading_.missedRegions();
     log(std::to_string(r.patches.size()) + " missed regions of 5 mm or more");
     if (options_.missed) {
-        // A guard against a runaway, not a target: as many frames again as the passes.
-        r.missedFrames = flyMissedRegions(std::max(1, r.forwardFrames + r.backwardFrames));
+        // The listed regions, each once; then thinner patches while the frames stay within
+        // a fifth of the passes'.
+        const int passes = r.forwardFrames + r.backwardFrames;
+        r.missedFrames = flyMissedRegions(std::max(1, passes));
+        r.thinFrames = flyThinPatches(passes / 5 - r.missedFrames);
+        r.missedFrames += r.thinFrames;
         r.seenAfterMissed = reading_.coverage().seen;
         for (const MissedRegion& p : r.patches)
             r.patchSeenAfterMissed.push_back(reading_.seenFraction(p));
-        log("missed-region pass: " + std::to_string(r.missedFrames) + " frames, " +
-            percent(*r.seenAfterMissed) + " seen, " +
-            std::to_string(reading_.missedRegions()->size()) +
+        log("missed-region pass: " + std::to_string(r.missedFrames) + " frames (" +
+            std::to_string(r.thinFrames) + " at thinner patches), " + percent(*r.seenAfterMissed) +
+            " seen, " + std::to_string(reading_.missedRegions()->size()) +
             " missed regions of 5 mm or more left");
     }
     return r;

@@ -22,6 +22,7 @@ struct ReviewResult {
     std::optional<double> seenBoth;        ///< after the backward pass too
     std::optional<double> seenAfterMissed; ///< after the missed-region pass
     int forwardFrames = 0, backwardFrames = 0, missedFrames = 0;
+    int thinFrames = 0; ///< of missedFrames, those aimed at patches under 5 mm thick
     /// The listed missed regions (smallest diameter >= 5 mm) before the missed-region pass.
     std::vector<MissedRegion> patches;
     /// Per patch, the share of it seen after the missed-region pass (with --missed).
@@ -43,6 +44,7 @@ public:
 private:
     int flyPass(int direction);
     int flyMissedRegions(int frameBudget);
+    int flyThinPatches(int frameBudget);
     void render(const NavigationState& state);
 
     const Study& study_;

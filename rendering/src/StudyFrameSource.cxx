@@ -99,9 +99,16 @@ std::optional<NavigationState> StudyFrameSource::missedRegionView(const Navigati
     if (!reading_)
         return std::nullopt;
     const std::optional<MissedRegion> region = reading_->takeNextMissedRegion();
-    if (!region || region->cameraIndex < 0)
+    if (!region)
         return std::nullopt;
-    return camera_.aimAt(from, region->cameraIndex, region->centerMm);
+    return regionView(from, *region);
+}
+
+std::optional<NavigationState> StudyFrameSource::regionView(const NavigationState& from,
+                                                            const MissedRegion& region) const {
+    if (region.cameraIndex < 0)
+        return std::nullopt;
+    return camera_.aimAt(from, region.cameraIndex, region.centerMm);
 }
 
 void StudyFrameSource::setSkipping(bool on) {

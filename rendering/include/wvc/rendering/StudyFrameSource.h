@@ -14,6 +14,7 @@ namespace wvc {
 
 class OverviewScene;
 class StudyReading;
+struct MissedRegion;
 class ViewCanvas;
 
 /// @brief Implements wvc::FrameSource for a study: the endoscopic view (EndoscopicScene), the
@@ -49,6 +50,10 @@ public:
     ComposedFrame render(const NavigationState& state, FrameSize size, ViewType mainView) override;
     std::optional<ReadingSummary> readingSummary() const override;
     std::optional<NavigationState> missedRegionView(const NavigationState& from) override;
+    /// The view from `region`'s viewpoint turned to face its centre (EndoscopicCamera::aimAt);
+    /// nothing when it has no viewpoint.
+    std::optional<NavigationState> regionView(const NavigationState& from,
+                                              const MissedRegion& region) const;
 
     /// The reading its frames count towards (nullptr: none, the default). Not owned; it
     /// must outlive this source or be detached first.
