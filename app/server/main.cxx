@@ -78,7 +78,6 @@ int run(int argc, char** argv) {
     const wvc::Study study = wvc::StudyFolder::read(options.studyDir);
     // The frames served count towards the study's reading, kept in the study folder.
     wvc::StudyReading reading(study, options.studyDir);
-    std::cerr << "wvc-server: " << reading.note() << std::endl;
     // The OpenGL context is created, used and destroyed on the render thread only. One probe
     // frame there makes a server that cannot render (no display, no OpenGL 3.2) fail at start
     // with one line, rather than answer every viewer's command with an error. The probe is
@@ -89,6 +88,8 @@ int run(int argc, char** argv) {
         source->setReading(&reading);
         return source;
     });
+    // Said once the server can render: a server that cannot fails with one line alone.
+    std::cerr << "wvc-server: " << reading.note() << std::endl;
     QTimer autosave;
     QObject::connect(&autosave, &QTimer::timeout, [&reading] {
         if (!reading.saveIfDue(5.0) && !reading.lastSaveError().empty())
