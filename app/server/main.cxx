@@ -3,6 +3,7 @@
 #include "ServerOptions.h"
 
 #include "wvc/core/Error.h"
+#include "wvc/reading/StudyReading.h"
 #include "wvc/rendering/StudyFrameSource.h"
 #include "wvc/server/RenderWorker.h"
 #include "wvc/server/StreamServer.h"
@@ -11,6 +12,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QSocketNotifier>
+#include <QTimer>
 
 #include <csignal>
 #include <filesystem>
@@ -75,17 +77,30 @@ int run(int argc, char** argv) {
     if (options.help) // parse printed the usage
         return 0;
     const wvc::Study study = wvc::StudyFolder::read(options.studyDir);
+    // The frames served count towards the study's reading, kept in the study folder.
+    wvc::StudyReading reading(study, options.studyDir);
     // The OpenGL context is created, used and destroyed on the render thread only. One probe
     // frame there makes a server that cannot render (no display, no OpenGL 3.2) fail at start
-    // with one line, rather than answer every viewer's command with an error.
+    // with one line, rather than answer every viewer's command with an error. The probe is
+    // shown to no one, so the reading is attached after it.
     wvc::ServerFindings findings(options.studyDir, study);
-    wvc::RenderWorker worker([&study, &findings] {
+    wvc::RenderWorker worker([&study, &findings, &reading] {
         auto source = std::make_unique<wvc::StudyFrameSource>(study);
         source->setMarks(findings.marks());
         source->render(wvc::NavigationState{}, wvc::FrameSize::Half, wvc::ViewType::Endoscopic);
+        source->setReading(&reading);
         return source;
     });
     findings.attach(worker);
+    // Said once the server can render: a server that cannot fails with one line alone.
+    std::cerr << "wvc-server: " << reading.note() << std::endl;
+    QTimer autosave;
+    QObject::connect(&autosave, &QTimer::timeout, [&reading] {
+        if (!reading.saveIfDue(5.0) && !reading.lastSaveError().empty())
+            std::cerr << "wvc-server: the reading was not saved: " << reading.lastSaveError()
+                      << std::endl;
+    });
+    autosave.start(5000);
     int code = 0;
     {
         wvc::ServerConfig config = configFor(options, study);
@@ -96,6 +111,12 @@ int run(int argc, char** argv) {
         std::cout << server.readyLine() << std::endl;
         code = app.exec();
         server.stop();
+        autosave.stop();
+        try {
+            reading.save();
+        } catch (const wvc::Error& e) {
+            std::cerr << "wvc-server: the reading was not saved: " << e.what() << std::endl;
+        }
         flushBriefly(app); // lets the "shutting down" refusals reach the clients
         std::cerr << "wvc-server: stopped" << std::endl;
     }

@@ -6,8 +6,9 @@ namespace wvc {
 
 CommandProcessor::CommandProcessor(CenterlineStops stops, int maxPendingFrames,
                                    std::shared_ptr<RenderScheduler> scheduler,
+                                   CommandPlanner::MissedRegionAim aim,
                                    std::function<void(const ViewerBookmark&)> onBookmark)
-    : planner_(std::move(stops), maxPendingFrames, std::move(onBookmark)),
+    : planner_(std::move(stops), maxPendingFrames, std::move(aim), std::move(onBookmark)),
       scheduler_(std::move(scheduler)) {
     thread_.setObjectName("wvc-commands");
     anchor_ = new QObject;

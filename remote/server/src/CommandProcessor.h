@@ -20,6 +20,7 @@ class CommandProcessor {
 public:
     CommandProcessor(CenterlineStops stops, int maxPendingFrames,
                      std::shared_ptr<RenderScheduler> scheduler,
+                     CommandPlanner::MissedRegionAim aim = {},
                      std::function<void(const ViewerBookmark&)> onBookmark = {});
     ~CommandProcessor();
     CommandProcessor(const CommandProcessor&) = delete;

@@ -49,8 +49,11 @@ StreamServerCore::StreamServerCore(ServerConfig config, RenderWorker& worker, QO
             QMetaObject::invokeMethod(
                 target, [this, id, bytes] { deliver(id, *bytes); }, Qt::QueuedConnection);
         });
-    commands_ = std::make_unique<CommandProcessor>(worker_.stops(), config_.limits.maxPendingFrames,
-                                                   scheduler_, config_.onBookmark);
+    RenderWorker* renderer = &worker_;
+    commands_ = std::make_unique<CommandProcessor>(
+        worker_.stops(), config_.limits.maxPendingFrames, scheduler_,
+        [renderer](const NavigationState& from) { return renderer->missedRegionView(from); },
+        config_.onBookmark);
     QObject::connect(listener_.get(), &QTcpServer::newConnection, owner_,
                      [this] { acceptPending(); });
 }

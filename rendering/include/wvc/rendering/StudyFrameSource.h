@@ -15,6 +15,8 @@
 namespace wvc {
 
 class OverviewScene;
+class StudyReading;
+struct MissedRegion;
 class ViewCanvas;
 
 /// @brief Implements wvc::FrameSource for a study: the endoscopic view (EndoscopicScene), the
@@ -29,6 +31,11 @@ class ViewCanvas;
 /// The endoscopic and overview renderers share one offscreen render window (ViewCanvas), each
 /// on its tile as a viewport, so one OpenGL context and one copy of the volumes serve both
 /// frame sizes and single views. Create and call it on the thread that owns that context.
+///
+/// With a reading (setReading), every endoscopic tile it renders marks the wall it shows
+/// (ReadingMarker, from the same depth buffer as the centerline). Its overview paints the
+/// unseen wall only when asked (setOverviewPaintsUnseen: wvc-review's picture), so that the
+/// composed frames of handhelds and wvc-render do not depend on the reading.
 class StudyFrameSource : public FrameSource {
 public:
     using MapperKind = EndoscopicScene::MapperKind;
@@ -43,6 +50,19 @@ public:
     int cameraCount() const override;
     std::vector<bool> cameraStops() const override; ///< camerasInsideLumen(study)
     ComposedFrame render(const NavigationState& state, FrameSize size, ViewType mainView) override;
+    std::optional<ReadingSummary> readingSummary() const override;
+    std::optional<NavigationState> missedRegionView(const NavigationState& from) override;
+    /// The view from `region`'s viewpoint turned to face its centre (EndoscopicCamera::aimAt);
+    /// nothing when it has no viewpoint.
+    std::optional<NavigationState> regionView(const NavigationState& from,
+                                              const MissedRegion& region) const;
+
+    /// The reading its frames count towards (nullptr: none, the default). Not owned; it
+    /// must outlive this source or be detached first.
+    void setReading(StudyReading* reading);
+    StudyReading* reading() const { return reading_; }
+    /// The overview tile paints the reading's unseen wall (off by default).
+    void setOverviewPaintsUnseen(bool on);
 
     /// One view alone as a `width` x `height` image (snapshots); overlays in its pixels.
     ComposedFrame renderView(const NavigationState& state, ViewType view, int width, int height);
@@ -84,7 +104,8 @@ private:
                               const std::vector<Tile>& tiles);
     void renderSceneTiles(const NavigationState& state, const std::vector<Tile>& tiles,
                           ComposedFrame& frame);
-    void addEndoscopicCenterline(const Tile& tile, ComposedFrame& frame);
+    void addEndoscopicCenterline(const Tile& tile, const std::vector<float>& depths,
+                                 ComposedFrame& frame);
     void addOverviewOverlays(const Tile& tile, ComposedFrame& frame) const;
     void addSliceMarker(const SlicePlane& plane, const glm::dvec3& cameraMm, const Tile& tile,
                         ComposedFrame& frame) const;
@@ -98,6 +119,8 @@ private:
     std::unique_ptr<OverviewScene> overview_;
     std::unique_ptr<ViewCanvas> canvas_;
     SceneMarks marks_;
+    StudyReading* reading_ = nullptr;
+    bool paintUnseen_ = false;
 };
 
 } // namespace wvc

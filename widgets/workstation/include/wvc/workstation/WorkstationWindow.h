@@ -16,15 +16,18 @@ class QAction;
 class QActionGroup;
 class QLabel;
 class QMenu;
-class QProgressDialog;
 class QSlider;
 class QDoubleSpinBox;
 class QDockWidget;
 
 namespace wvc {
 
+class MissedRegionPanel;
 class NavigationController;
 class ReadingTools;
+class PreparationProgress;
+class ReadingController;
+class RecentStudiesMenu;
 class SceneViewWidget;
 class SliceImageWidget;
 class StudyOpener;
@@ -33,6 +36,7 @@ class SnapshotExporter;
 class ServePanel;
 class CorrectionsController;
 class CorrectionsPanel;
+struct MissedRegion;
 struct NavigationState;
 
 /// @brief Main window of wvc-workstation.
@@ -58,13 +62,21 @@ public:
     /// The dock of Study information and corrections (File > Study information).
     QDockWidget* studyInfoDock() const { return studyInfoDock_; }
     /// Findings, ruler, 2D/3D correlation and the report (the Findings menu and panel).
-    ReadingTools* reading() const { return reading_; }
+    ReadingTools* reading() const { return readingTools_; }
     /// Renders every view again for the current state (after the marks or the slices changed).
     void rerender() { refresh(navigationState()); }
     SceneViewWidget* endoscopicWidget() const { return endoscopic_; }
     SceneViewWidget* overviewWidget() const { return overview_; }
     SliceImageWidget* sliceWidget(SliceKind kind) const { return slices_[int(kind)]; }
     QString studyFolder() const { return studyFolder_; }
+    /// The open study's reading (coverage, missed regions), saved in its study folder.
+    ReadingController* readingController() const { return reading_; }
+    MissedRegionPanel* missedRegionPanel() const { return missed_; }
+    /// The status bar's coverage: "Seen 42.1 % of the wall (forward ..., backward ...)".
+    QString coverageText() const;
+    /// Reading > Next missed region (N): turns the camera to the largest missed region not
+    /// shown yet; false when none is left.
+    bool showNextMissedRegion();
     /// File > Study information: the open study's grid, centerline and what preparation
     /// decided (study.json "notes": regions kept, lungs dropped, cleansing, gaps bridged).
     QString studyInfoText() const;
@@ -95,15 +107,18 @@ private:
     /// Refills the Study information dock from the open study.
     void showStudyInfo();
     void refresh(const NavigationState& state);
-    void onProgress(const QString& stage, int index, double fraction);
+
     void onSliceClicked(SliceKind kind, QPointF pixel);
     void onOverviewClicked(QPoint pos);
     void chooseAndOpen(bool folder);
     void setPreset(WindowLevelPreset preset);
     void buildLookMenu(QMenu* view);
     void restoreTransferFunctionPreset(); ///< from QSettings, ColonWall by default
-    void rememberRecent(const QString& path);
-    void rebuildRecentMenu();
+    void buildReading();
+    void buildReadingMenu(QMenu* menu);
+    void lookAtRegion(const MissedRegion& region);
+    void updateReadingViews();
+    void confirmResetReading();
     void showShortcuts();
     void fail(const QString& message);
     const NavigationState& navigationState() const;
@@ -115,7 +130,7 @@ private:
     CorrectionsController* corrections_ = nullptr;
     CorrectionsPanel* correctionsPanel_ = nullptr;
     QDockWidget* studyInfoDock_ = nullptr;
-    ReadingTools* reading_ = nullptr;
+    ReadingTools* readingTools_ = nullptr;
     std::unique_ptr<StudyViews> views_;
     SceneViewWidget* endoscopic_ = nullptr;
     SceneViewWidget* overview_ = nullptr;
@@ -123,8 +138,11 @@ private:
     QSlider* slider_ = nullptr;
     QDoubleSpinBox* speed_ = nullptr;
     QLabel* position_ = nullptr;
-    QMenu* recentMenu_ = nullptr;
-    QProgressDialog* progress_ = nullptr;
+    RecentStudiesMenu* recentMenu_ = nullptr;
+    PreparationProgress* progress_;
+    ReadingController* reading_;
+    MissedRegionPanel* missed_ = nullptr;
+    QLabel* coverage_ = nullptr; ///< the status bar's coverage
     QString studyFolder_;
     WindowLevelPreset preset_ = WindowLevelPreset::Colon;
     TransferFunctionPreset look_ = TransferFunctionPreset::ColonWall;
