@@ -38,6 +38,8 @@ struct StudyBridge {
     double lengthMm = 0;
     std::string crossed;                    ///< "58 mm soft tissue, 13 mm fat"
     std::array<double, 3> fromMm{}, toMm{}; ///< its ends
+};
+
 /// @brief The DICOM identifiers of the series a study was prepared from (study.json "dicom"),
 /// kept so that what wvc exports (reports, Secondary Capture images) joins the same patient
 /// and study in PACS. Every field as the source's header holds it, trimmed; all empty when
