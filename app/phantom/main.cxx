@@ -19,7 +19,7 @@ namespace {
 
 /// The first line of the usage, quoted in one-line refusals.
 const char* const kShortUsage = "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR "
-                                 "[--same-study-as DICOM]] [--size full|medium|small] [--seed N]";
+                                "[--same-study-as DICOM]] [--size full|medium|small] [--seed N]";
 const char* const kUsage =
     "usage: wvc-phantom [-o CT.nii.gz] [--dicom OUT_DIR [--same-study-as DICOM]]\n"
     "                   [--size full|medium|small] [--seed N]\n"

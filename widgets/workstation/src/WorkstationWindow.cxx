@@ -2,14 +2,13 @@
 
 #include "wvc/workstation/CorrectionsController.h"
 
+#include "wvc/workstation/MissedRegionPanel.h"
 #include "wvc/workstation/NavigationController.h"
 #include "wvc/workstation/PacsDialog.h"
 #include "wvc/workstation/PacsSendDialog.h"
-#include "wvc/workstation/ReadingTools.h"
-#include "wvc/workstation/MissedRegionPanel.h"
-#include "wvc/workstation/NavigationController.h"
 #include "wvc/workstation/PreparationProgress.h"
 #include "wvc/workstation/ReadingController.h"
+#include "wvc/workstation/ReadingTools.h"
 #include "wvc/workstation/RecentStudiesMenu.h"
 #include "wvc/workstation/SceneViewWidget.h"
 #include "wvc/workstation/ServePanel.h"
