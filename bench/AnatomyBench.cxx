@@ -12,7 +12,6 @@
 #include "wvc/phantom/PhantomScore.h"
 #include "wvc/study/StudyPreparation.h"
 
-
 #include <QGuiApplication>
 
 #include <chrono>

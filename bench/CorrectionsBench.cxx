@@ -104,8 +104,9 @@ int runCorrectionsBench(int argc, char** argv) {
     printRow("undo (as prepared)", study, o, applyTimed(study, history.current(), o));
     std::printf("a correction re-runs distance field, centerline and surface: %.0f%% of the "
                 "preparation's time\n",
-                prepareS > 0 ? 100.0 * (o.timingsS["lumen"] + o.timingsS["distance"] +
-                                        o.timingsS["centerline"] + o.timingsS["surface"]) /
+                prepareS > 0 ? 100.0 *
+                                   (o.timingsS["lumen"] + o.timingsS["distance"] +
+                                    o.timingsS["centerline"] + o.timingsS["surface"]) /
                                    prepareS
                              : 0.0);
     return 0;

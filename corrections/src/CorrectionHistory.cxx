@@ -27,7 +27,8 @@ void CorrectionHistory::push(Corrections next, std::string edit) {
 bool CorrectionHistory::include(int id) {
     Corrections next = current();
     const bool wasExcluded = erase(next.exclude, id);
-    const bool added = std::find(next.include.begin(), next.include.end(), id) == next.include.end();
+    const bool added =
+        std::find(next.include.begin(), next.include.end(), id) == next.include.end();
     if (added)
         next.include.push_back(id);
     if (!wasExcluded && !added)
@@ -39,7 +40,8 @@ bool CorrectionHistory::include(int id) {
 bool CorrectionHistory::exclude(int id) {
     Corrections next = current();
     const bool wasIncluded = erase(next.include, id);
-    const bool added = std::find(next.exclude.begin(), next.exclude.end(), id) == next.exclude.end();
+    const bool added =
+        std::find(next.exclude.begin(), next.exclude.end(), id) == next.exclude.end();
     if (added)
         next.exclude.push_back(id);
     if (!wasIncluded && !added)

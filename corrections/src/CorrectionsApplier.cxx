@@ -72,18 +72,36 @@ public:
                              : nullptr;
     }
 
-    /// Applies `what` (per id: 1 include, 2 exclude); counts into `outcome`.
+    /// Applies `what` (per id: 1 include, 2 exclude); counts into `outcome`. Only the
+    /// bounding box of the corrected regions (grown by the growth depth) is visited twice.
     void apply(const std::vector<std::uint8_t>& what, CorrectionOutcome& outcome) {
         if (!ids_)
             return;
         std::vector<std::uint8_t> mark(g_.voxels(), 0); // 1 included, 2 excluded
-        for (std::size_t v = 0; v < mark.size(); ++v)
-            mark[v] = ids_[v] ? what[ids_[v]] : 0;
-        for (std::size_t v = 0; v < mark.size(); ++v) {
-            if (mark[v] == 1 && !mask_[v])
-                mask_[v] = 1, ++outcome.voxelsAdded;
-            else if (mark[v] == 2 && mask_[v])
-                mask_[v] = 0, ++outcome.voxelsRemoved;
+        int lo[3] = {g_.n[0], g_.n[1], g_.n[2]}, hi[3] = {-1, -1, -1};
+        for (int k = 0; k < g_.n[2]; ++k)
+            for (int j = 0; j < g_.n[1]; ++j) {
+                const std::size_t row = (std::size_t(k) * g_.n[1] + j) * g_.n[0];
+                for (int i = 0; i < g_.n[0]; ++i) {
+                    const std::uint16_t id = ids_[row + size_t(i)];
+                    if (!id || !what[id])
+                        continue;
+                    const std::size_t v = row + size_t(i);
+                    mark[v] = what[id];
+                    if (mark[v] == 1 && !mask_[v])
+                        mask_[v] = 1, ++outcome.voxelsAdded;
+                    else if (mark[v] == 2 && mask_[v])
+                        mask_[v] = 0, ++outcome.voxelsRemoved;
+                    const int c[3] = {i, j, k};
+                    for (int a = 0; a < 3; ++a)
+                        lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
+                }
+            }
+        if (hi[0] < 0)
+            return;
+        for (int a = 0; a < 3; ++a) {
+            lo_[a] = std::max(0, lo[a] - o_.growVoxels);
+            hi_[a] = std::min(g_.n[a] - 1, hi[a] + o_.growVoxels);
         }
         for (int it = 0; it < o_.growVoxels; ++it)
             growStep(mark, outcome);
@@ -95,9 +113,9 @@ private:
     void growStep(std::vector<std::uint8_t>& mark, CorrectionOutcome& outcome) {
         const std::ptrdiff_t step[3] = {1, g_.n[0], std::ptrdiff_t(g_.n[0]) * g_.n[1]};
         std::vector<std::size_t> grown, shed;
-        for (int k = 0; k < g_.n[2]; ++k)
-            for (int j = 0; j < g_.n[1]; ++j)
-                for (int i = 0; i < g_.n[0]; ++i) {
+        for (int k = lo_[2]; k <= hi_[2]; ++k)
+            for (int j = lo_[1]; j <= hi_[1]; ++j)
+                for (int i = lo_[0]; i <= hi_[0]; ++i) {
                     const std::size_t v = (std::size_t(k) * g_.n[1] + j) * g_.n[0] + i;
                     if (mark[v] || ids_[v])
                         continue;
@@ -122,6 +140,7 @@ private:
         outcome.voxelsRemoved += (long long)shed.size();
     }
 
+    int lo_[3] = {0, 0, 0}, hi_[3] = {-1, -1, -1}; ///< the corrected regions' box, grown
     Grid g_;
     CorrectionsApplier::Options o_;
     std::uint8_t* mask_ = nullptr;
@@ -133,8 +152,8 @@ std::string regionNote(const Study& study, int id, bool include) {
     const StudyRegion* r = StudyRegions::find(study.info, id);
     char text[200];
     std::snprintf(text, sizeof text, "correction: %s region %d (%s, %.1f mL) %s the lumen",
-                  include ? "took" : "left", id, r ? r->kind.c_str() : "?",
-                  r ? r->volumeMl : 0.0, include ? "into" : "out of");
+                  include ? "took" : "left", id, r ? r->kind.c_str() : "?", r ? r->volumeMl : 0.0,
+                  include ? "into" : "out of");
     return text;
 }
 
@@ -156,16 +175,14 @@ CenterlineResult route(const Study& study, const std::vector<float>& distanceMm,
             co.rectumHint[size_t(a)] = int(std::lround(study.path.front().ijk[size_t(a)]));
         co.rectumHintReason = "where the prepared path began";
     }
-    return CenterlineExtractor::extract(study.lumen, distanceMm, study.info.axesLps, co,
-                                        progress);
+    return CenterlineExtractor::extract(study.lumen, distanceMm, study.info.axesLps, co, progress);
 }
 
 } // namespace
 
 bool CorrectionsApplier::isRouteNote(const std::string& note) {
-    static const char* const kPrefixes[] = {"rectum end:",      "joined ",
-                                            "ignored ",         "waypoint ",
-                                            "the path passes ", "correction:"};
+    static const char* const kPrefixes[] = {"rectum end:", "joined ",          "ignored ",
+                                            "waypoint ",   "the path passes ", "correction:"};
     for (const char* prefix : kPrefixes)
         if (note.rfind(prefix, 0) == 0)
             return true;
@@ -179,7 +196,8 @@ CorrectionOutcome CorrectionsApplier::apply(Study& study, const Corrections& cor
     const std::vector<std::uint8_t> what = actions(study, corrections);
     CorrectionOutcome outcome;
     auto start = Clock::now();
-    vtkSmartPointer<vtkImageData> prepared = study.preparedLumen ? study.preparedLumen : study.lumen;
+    vtkSmartPointer<vtkImageData> prepared =
+        study.preparedLumen ? study.preparedLumen : study.lumen;
     study.lumen = copyOf(prepared);
     LumenEditor(study, study.lumen, options).apply(what, outcome);
     study.preparedLumen = corrections.empty() ? nullptr : prepared;
@@ -187,7 +205,8 @@ CorrectionOutcome CorrectionsApplier::apply(Study& study, const Corrections& cor
     progress.check();
 
     start = Clock::now();
-    DistanceField::Fields fields = DistanceField::computeBoth(study.lumen, progress, options.threads);
+    DistanceField::Fields fields =
+        DistanceField::computeBoth(study.lumen, progress, options.threads);
     study.distance = fields.voxels;
     outcome.timingsS["distance"] = secondsSince(start);
 

@@ -170,7 +170,7 @@ CellRoute::Route withoutPockets(CellRoute::Route route, const LumenCells& cells,
             if (direct < 0)
                 continue;
             const double through = std::min(cells.gates()[size_t(route.gates[n - 1])].heightMm,
-                                             cells.gates()[size_t(route.gates[n])].heightMm);
+                                            cells.gates()[size_t(route.gates[n])].heightMm);
             if (cells.gates()[size_t(direct)].heightMm < through)
                 continue;
             route.cells.erase(route.cells.begin() + std::ptrdiff_t(n));

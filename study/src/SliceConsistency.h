@@ -16,9 +16,9 @@ class SliceConsistency {
 public:
     /// @brief A slice that stands out, with its correlations.
     struct Outlier {
-        int slice = 0;              ///< k index
-        double withNeighbours = 0;  ///< the better of its correlations with k-1 and k+1
-        double acrossIt = 0;        ///< correlation of the neighbours around it
+        int slice = 0;             ///< k index
+        double withNeighbours = 0; ///< the better of its correlations with k-1 and k+1
+        double acrossIt = 0;       ///< correlation of the neighbours around it
     };
     /// Slices along k of `image` (one component, any scalar type) that stand out.
     static std::vector<Outlier> outliers(vtkImageData* image);

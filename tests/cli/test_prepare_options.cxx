@@ -15,7 +15,8 @@ std::string errorOf(const std::vector<std::string>& args) {
 }
 
 const std::string kUsage =
-    "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series NUMBER|UID|DESC]";
+    "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series NUMBER|UID|DESC] "
+    "[--corrections FILE]";
 
 TEST(PrepareOptions, EveryOptionIsParsed) {
     const PrepareOptions o = PrepareOptions::parse(

@@ -83,7 +83,8 @@ protected:
 
 TEST_F(ProgramCommandLines, Prepare) {
     const std::string usage =
-        "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series NUMBER|UID|DESC]";
+        "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series NUMBER|UID|DESC] "
+        "[--corrections FILE]";
     const ProgramRun r = run("wvc-prepare", "--help");
     EXPECT_EQ(r.exitCode, 0);
     EXPECT_EQ(r.out, usage + "\n");

@@ -144,9 +144,10 @@ TEST(CorrectionsApplier, IncludeTheDroppedStomachAddAWaypointAndUndo) {
     EXPECT_TRUE(wvc::StudyRegions::find(study.info, stomach)->kept);
     ASSERT_TRUE(study.preparedLumen);
     EXPECT_TRUE(sameMask(study.preparedLumen, prepared.lumen));
-    EXPECT_NE(std::find_if(study.info.notes.begin(), study.info.notes.end(),
-                           [](const std::string& n) { return n.rfind("correction: took", 0) == 0; }),
-              study.info.notes.end());
+    EXPECT_NE(
+        std::find_if(study.info.notes.begin(), study.info.notes.end(),
+                     [](const std::string& n) { return n.rfind("correction: took", 0) == 0; }),
+        study.info.notes.end());
 
     // A waypoint in the stomach: the path now reaches it.
     EXPECT_GT(nearestCamera(prepared, region->centreMm), 20.0);

@@ -147,7 +147,7 @@ TEST_F(PrepareApp, SmallPhantomPreparesThenReusesThenForces) {
     EXPECT_NE(r.out.find("note: kept 1 of "), std::string::npos) << "prints preparation's notes";
     EXPECT_EQ(listDir(dir),
               (std::vector<std::string>{"centerline.csv", "centerline.vtp", "colon.vtp", "ct.vti",
-                                        "distance.vti", "lumen.vti", "study.json"}));
+                                        "distance.vti", "lumen.vti", "regions.vti", "study.json"}));
     EXPECT_EQ(splitLines(readText(dir + "/centerline.csv")).at(0),
               "i,j,k,x_mm,y_mm,z_mm,radius_mm");
     const auto j = nlohmann::json::parse(readText(dir + "/study.json"));

@@ -33,7 +33,9 @@ struct Prepared {
     nlohmann::json json;
 };
 
-std::string binDir() { return envOr("WVC_BIN_DIR"); }
+std::string binDir() {
+    return envOr("WVC_BIN_DIR");
+}
 
 bool programsBuilt() {
     return std::ifstream(binDir() + "/wvc-prepare").good() &&
@@ -44,8 +46,8 @@ bool programsBuilt() {
 Prepared prepareCase(const std::string& tag, const std::vector<std::string>& flags) {
     const std::string dir = makeScratchDir("hard_" + tag);
     const std::string ct = dir + "/ct.nii.gz";
-    std::vector<std::string> phantom = {binDir() + "/wvc-phantom", "-o",   ct, "--size",
-                                        "medium",                  "--seed", "1"};
+    std::vector<std::string> phantom = {
+        binDir() + "/wvc-phantom", "-o", ct, "--size", "medium", "--seed", "1"};
     phantom.insert(phantom.end(), flags.begin(), flags.end());
     ProcessResult r = runProcess(phantom, 120);
     EXPECT_EQ(r.exitCode, 0) << r.err;
@@ -76,16 +78,16 @@ bool anyNoteHas(const nlohmann::json& json, const std::string& words) {
 void expectAccepted(const std::string& tag, const std::vector<std::string>& flags) {
     const Prepared p = prepareCase(tag, flags);
     ASSERT_GE(p.study.path.size(), 10u);
-    const wvc::PhantomScoreCard c = wvc::PhantomScore::score(p.truth, pathOf(p.study), p.study.lumen);
+    const wvc::PhantomScoreCard c =
+        wvc::PhantomScore::score(p.truth, pathOf(p.study), p.study.lumen);
     std::cout << tag << ": coverage " << c.pathCoverage << ", mean " << c.meanDistanceMm
-              << " mm, Dice " << c.lumenDice << ", outside " << c.outsideLumenMm
-              << " mm, stomach " << c.stomachVoxels << ", contrast " << c.contrastVoxels
-              << ", path_lumen_coverage " << p.json.value("path_lumen_coverage", -1.0) << "\n";
+              << " mm, Dice " << c.lumenDice << ", outside " << c.outsideLumenMm << " mm, stomach "
+              << c.stomachVoxels << ", contrast " << c.contrastVoxels << ", path_lumen_coverage "
+              << p.json.value("path_lumen_coverage", -1.0) << "\n";
     EXPECT_GE(c.pathCoverage, kMinCoverage) << tag << ": true path within 5 mm of ours";
     EXPECT_LE(c.meanDistanceMm, kMaxMeanMm) << tag << ": mean distance to the true path";
-    EXPECT_TRUE(c.rectumFirst) << tag << ": starts " << c.startToRectumMm
-                               << " mm from the rectum, " << c.startToCecumMm
-                               << " mm from the cecum";
+    EXPECT_TRUE(c.rectumFirst) << tag << ": starts " << c.startToRectumMm << " mm from the rectum, "
+                               << c.startToCecumMm << " mm from the cecum";
     EXPECT_GE(c.lumenDice, kMinDice) << tag << ": lumen Dice (submerged fluid counted)";
     EXPECT_LE(c.outsideLumenMm, kMaxOutsideMm) << tag << ": path outside a continuous lumen";
     EXPECT_EQ(c.stomachVoxels, 0) << tag << ": stomach voxels in the lumen";

@@ -50,7 +50,7 @@ const wvc::Study& preparedTube() {
 
 const std::vector<std::string> kStudyFiles = {"centerline.csv", "centerline.vtp", "colon.vtp",
                                               "ct.vti",         "distance.vti",   "lumen.vti",
-                                              "study.json"};
+                                              "regions.vti",    "study.json"};
 
 std::string writtenStudy(const std::string& tag) {
     const std::string dir = makeScratchDir(tag) + "/study";

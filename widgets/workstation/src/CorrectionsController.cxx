@@ -55,13 +55,15 @@ int CorrectionsController::regionNear(const glm::dvec3& worldMm) const {
     const StudyInfo& info = study_->info;
     int centre[3];
     for (int a = 0; a < 3; ++a)
-        centre[a] = int(std::lround((worldMm[a] - info.originMm[size_t(a)]) / info.spacingMm[size_t(a)]));
+        centre[a] =
+            int(std::lround((worldMm[a] - info.originMm[size_t(a)]) / info.spacingMm[size_t(a)]));
     // The click lands on a slice pixel or the region's surface: the nearest labelled voxel.
     int best = 0, bestD = 1 << 30;
     for (int dk = -2; dk <= 2; ++dk)
         for (int dj = -2; dj <= 2; ++dj)
             for (int di = -2; di <= 2; ++di) {
-                const int id = StudyRegions::idAt(*study_, {centre[0] + di, centre[1] + dj, centre[2] + dk});
+                const int id =
+                    StudyRegions::idAt(*study_, {centre[0] + di, centre[1] + dj, centre[2] + dk});
                 const int d = di * di + dj * dj + dk * dk;
                 if (id && d < bestD)
                     best = id, bestD = d;

@@ -14,8 +14,8 @@
 namespace wvc {
 
 namespace {
-constexpr int kRegionRole = Qt::UserRole;      ///< region id (0: not a region)
-constexpr int kPointRole = Qt::UserRole + 1;   ///< x, y, z mm of where it is
+constexpr int kRegionRole = Qt::UserRole;    ///< region id (0: not a region)
+constexpr int kPointRole = Qt::UserRole + 1; ///< x, y, z mm of where it is
 const QColor kDroppedColor(200, 110, 20);
 const QColor kBridgeColor(200, 30, 30);
 } // namespace
@@ -98,18 +98,21 @@ void CorrectionsPanel::fill() {
     const auto point = [](const std::array<double, 3>& mm) {
         return QVariantList{mm[0], mm[1], mm[2]};
     };
-    auto* regions = new QTreeWidgetItem(list_, {tr("Regions (%1)").arg(study->info.regions.size())});
+    auto* regions =
+        new QTreeWidgetItem(list_, {tr("Regions (%1)").arg(study->info.regions.size())});
     for (const StudyRegion& r : study->info.regions) {
         auto* item = new QTreeWidgetItem(
-            regions, {tr("#%1 %2: %3").arg(r.id).arg(QString::fromStdString(r.kind),
-                                                     r.kept ? tr("kept") : tr("dropped")),
+            regions, {tr("#%1 %2: %3")
+                          .arg(r.id)
+                          .arg(QString::fromStdString(r.kind), r.kept ? tr("kept") : tr("dropped")),
                       tr("%1 mL").arg(r.volumeMl, 0, 'f', r.volumeMl < 10 ? 1 : 0)});
         item->setData(0, kRegionRole, r.id);
         item->setData(0, kPointRole, point(r.centreMm));
         if (!r.kept)
             item->setForeground(0, kDroppedColor);
     }
-    auto* bridges = new QTreeWidgetItem(list_, {tr("Bridges (%1)").arg(study->info.bridges.size())});
+    auto* bridges =
+        new QTreeWidgetItem(list_, {tr("Bridges (%1)").arg(study->info.bridges.size())});
     int n = 0;
     for (const StudyBridge& b : study->info.bridges) {
         auto* item = new QTreeWidgetItem(

@@ -41,8 +41,8 @@ void WorkstationWindow::showCorrectedStudy(std::shared_ptr<const Study> study, d
     glm::dvec3 was(0.0);
     const bool had = views_ && !views_->study().path.empty();
     if (had) {
-        const int index = std::clamp(navigation_->state().cameraIndex, 0,
-                                     int(views_->study().path.size()) - 1);
+        const int index =
+            std::clamp(navigation_->state().cameraIndex, 0, int(views_->study().path.size()) - 1);
         const auto& p = views_->study().path[size_t(index)].xyzMm;
         was = {p[0], p[1], p[2]};
     }

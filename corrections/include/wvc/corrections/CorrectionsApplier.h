@@ -15,8 +15,8 @@ namespace wvc {
 
 /// @brief What applying corrections did.
 struct CorrectionOutcome {
-    long long voxelsAdded = 0;   ///< lumen voxels the included regions added
-    long long voxelsRemoved = 0; ///< lumen voxels the excluded regions took away
+    long long voxelsAdded = 0;              ///< lumen voxels the included regions added
+    long long voxelsRemoved = 0;            ///< lumen voxels the excluded regions took away
     std::map<std::string, double> timingsS; ///< lumen, distance, centerline, surface
     std::vector<std::string> notes;         ///< one per correction, as in study.json
 };
@@ -35,9 +35,9 @@ class CorrectionsApplier {
 public:
     /// @brief Settings (the preparation's defaults).
     struct Options {
-        double stepMm = 1.0;         ///< centerline step
-        double boundaryHu = -450.0;  ///< growth of included gas into the wall's edge
-        double gasHu = -700.0;       ///< darker voxels are gas, never a grown shell
+        double stepMm = 1.0;        ///< centerline step
+        double boundaryHu = -450.0; ///< growth of included gas into the wall's edge
+        double gasHu = -700.0;      ///< darker voxels are gas, never a grown shell
         int growVoxels = 2;
         int threads = 0; ///< 0: all cores
     };
