@@ -13,4 +13,4 @@ target_link_libraries(wvc_study PUBLIC wvc_core
   VTK::ImagingMath VTK::ImagingStatistics VTK::IOImage VTK::IOXML VTK::IOLegacy
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::FiltersGeometry
   VTK::FiltersSources VTK::DICOM
-  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads)

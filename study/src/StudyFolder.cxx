@@ -4,6 +4,8 @@
 #include "wvc/study/StudyFolder.h"
 
 #include "StudyCenterlineCsv.h"
+#include "StudyFileChecks.h"
+#include "StudyFolderStaging.h"
 #include "StudyVtkFiles.h"
 
 #include "wvc/core/AtomicFile.h"
@@ -37,20 +39,6 @@ std::string join(const std::string& dir, const char* name) {
 bool isFile(const std::string& path) {
     struct stat st {};
     return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
-}
-
-void makeDirectory(const std::string& dir) {
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) == 0) {
-        if (!S_ISDIR(st.st_mode))
-            throw IoError("cannot write the study: " + dir + " exists and is not a folder");
-        return;
-    }
-    const auto slash = dir.find_last_of('/', dir.size() > 1 ? dir.size() - 2 : 0);
-    if (slash != std::string::npos && slash > 0)
-        makeDirectory(dir.substr(0, slash));
-    if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
-        throw IoError("cannot create the study folder " + dir + ": " + std::strerror(errno));
 }
 
 json infoToJson(const StudyInfo& info) {
@@ -174,27 +162,37 @@ void checkStudyComplete(const Study& s) {
 
 void StudyFolder::write(const std::string& dir, const Study& study) {
     checkStudyComplete(study);
-    makeDirectory(dir);
-    // A study.json only ever sits beside a complete set of files.
-    const std::string jsonPath = join(dir, "study.json");
-    if (::unlink(jsonPath.c_str()) != 0 && errno != ENOENT)
-        throw IoError("cannot replace " + jsonPath + ": " + std::strerror(errno));
-    StudyVtkFiles::writeImage(join(dir, "ct.vti"), study.ct);
-    StudyVtkFiles::writeImage(join(dir, "lumen.vti"), study.lumen);
-    StudyVtkFiles::writeImage(join(dir, "distance.vti"), study.distance);
-    StudyVtkFiles::writePolyData(join(dir, "colon.vtp"), study.surface);
-    StudyVtkFiles::writePolyData(join(dir, "centerline.vtp"), study.centerline);
-    writeFileAtomically(join(dir, "centerline.csv"),
-                        StudyCenterlineCsv::format(study.path, study.info));
-    writeFileAtomically(jsonPath, infoToJson(study.info).dump(2) + "\n");
+    std::vector<std::string> names(std::begin(kDataFiles), std::end(kDataFiles));
+    names.push_back("study.json");
+    StudyFolderStaging staging(dir, names);
+    const auto image = [&](const char* name, vtkImageData* data) {
+        staging.write(name, [data](const std::string& p) { StudyVtkFiles::writeImage(p, data); });
+    };
+    const auto mesh = [&](const char* name, vtkPolyData* data) {
+        staging.write(name,
+                      [data](const std::string& p) { StudyVtkFiles::writePolyData(p, data); });
+    };
+    image("ct.vti", study.ct);
+    image("lumen.vti", study.lumen);
+    image("distance.vti", study.distance);
+    mesh("colon.vtp", study.surface);
+    mesh("centerline.vtp", study.centerline);
+    staging.write("centerline.csv", [&](const std::string& p) {
+        writeFileAtomically(p, StudyCenterlineCsv::format(study.path, study.info));
+    });
+    json j = infoToJson(study.info);
+    j["files"] = staging.manifest(); // sizes and CRC-32s, checked when the study is opened
+    staging.commit(j.dump(2) + "\n");
 }
 
 Study StudyFolder::read(const std::string& dir) {
     Study s;
-    s.info = infoFromJson(readJson(join(dir, "study.json")));
+    const json j = readJson(join(dir, "study.json"));
+    s.info = infoFromJson(j);
     for (const char* name : kDataFiles)
         if (!isFile(join(dir, name)))
             throw InputError(std::string("study file ") + name + " is missing");
+    StudyFileChecks::verifyAll(dir, j); // before any file is parsed
     s.path = StudyCenterlineCsv::read(join(dir, "centerline.csv"), s.info);
     s.ct = StudyVtkFiles::readImage(join(dir, "ct.vti"));
     checkVolume(s.ct, "ct.vti", VTK_SHORT, s.info);

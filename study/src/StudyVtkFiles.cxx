@@ -1,11 +1,12 @@
 /// @file StudyVtkFiles.cxx
-/// @brief VTK XML reading and writing with errors captured and files replaced atomically.
+/// @brief VTK XML reading and writing with errors captured.
 
 #include "StudyVtkFiles.h"
 
-#include "wvc/core/AtomicFile.h"
 #include "wvc/core/Error.h"
 
+#include <vtkErrorCode.h>
+#include <vtkLogger.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkXMLImageDataReader.h>
@@ -13,7 +14,9 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <mutex>
 #include <sys/stat.h>
 
@@ -59,8 +62,15 @@ public:
         previous_ = vtkOutputWindow::GetInstance();
         window_ = vtkSmartPointer<StudyCapturingWindow>::New();
         vtkOutputWindow::SetInstance(window_);
+        // The pipeline also logs a failed write through vtkLogger: mute its stderr sink, so
+        // that a full disk is one line from the program, not a page from VTK.
+        previousLoggerVerbosity_ = int(vtkLogger::GetCurrentVerbosityCutoff());
+        vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
     }
-    ~StudyMessageCapture() { vtkOutputWindow::SetInstance(previous_); }
+    ~StudyMessageCapture() {
+        vtkLogger::SetStderrVerbosity(vtkLogger::Verbosity(previousLoggerVerbosity_));
+        vtkOutputWindow::SetInstance(previous_);
+    }
     const std::string& firstError() const { return window_->firstError; }
 
 private:
@@ -69,6 +79,7 @@ private:
         return m;
     }
     std::lock_guard<std::mutex> lock_;
+    int previousLoggerVerbosity_ = 0;
     vtkSmartPointer<vtkOutputWindow> previous_;
     vtkSmartPointer<StudyCapturingWindow> window_;
 };
@@ -83,28 +94,36 @@ bool isRegularFile(const std::string& path) {
     return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-template <class Writer> void writeAtomically(const std::string& path, vtkDataObject* data) {
-    const std::string tmp = temporaryPathBeside(path);
+/// Why a VTK write failed, in words a user can act on.
+std::string writeFailure(vtkXMLWriter* writer, const std::string& firstError, int savedErrno) {
+    if (writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError || savedErrno == ENOSPC)
+        return "no space left on the device";
+    if (savedErrno == EROFS || savedErrno == EACCES || savedErrno == EPERM)
+        return std::strerror(savedErrno);
+    return firstError.empty() ? "write failed" : firstError;
+}
+
+template <class Writer> void writeFile(const std::string& path, vtkDataObject* data) {
     std::string error;
     {
         StudyMessageCapture capture;
         auto writer = vtkSmartPointer<Writer>::New();
         writer->SetInputData(data);
-        writer->SetFileName(tmp.c_str());
+        writer->SetFileName(path.c_str());
         writer->SetDataModeToAppended();
         writer->EncodeAppendedDataOff();
         // LZ4: several times faster than zlib to write and to read (the workstation opens a
         // study at once), for somewhat larger files; every VTK XML reader decodes it.
         writer->SetCompressorTypeToLZ4();
         writer->SetCompressionLevel(1);
+        errno = 0;
         if (!writer->Write() || writer->GetErrorCode() != 0)
-            error = capture.firstError().empty() ? "write failed" : capture.firstError();
+            error = writeFailure(writer, capture.firstError(), errno);
     }
     if (!error.empty()) {
-        std::remove(tmp.c_str());
+        std::remove(path.c_str());
         throw IoError("cannot write " + path + ": " + error);
     }
-    commitAtomically(tmp, path);
 }
 
 template <class Reader, class Data> vtkSmartPointer<Data> readChecked(const std::string& path) {
@@ -125,11 +144,11 @@ template <class Reader, class Data> vtkSmartPointer<Data> readChecked(const std:
 } // namespace
 
 void StudyVtkFiles::writeImage(const std::string& path, vtkImageData* image) {
-    writeAtomically<vtkXMLImageDataWriter>(path, image);
+    writeFile<vtkXMLImageDataWriter>(path, image);
 }
 
 void StudyVtkFiles::writePolyData(const std::string& path, vtkPolyData* mesh) {
-    writeAtomically<vtkXMLPolyDataWriter>(path, mesh);
+    writeFile<vtkXMLPolyDataWriter>(path, mesh);
 }
 
 vtkSmartPointer<vtkImageData> StudyVtkFiles::readImage(const std::string& path) {

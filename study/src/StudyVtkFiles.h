@@ -1,6 +1,6 @@
 #pragma once
 /// @file StudyVtkFiles.h
-/// @brief Private: atomic VTK XML writes and checked VTK XML reads for the study folder.
+/// @brief Private: VTK XML writes and checked VTK XML reads for the study folder.
 
 #include <vtkImageData.h>
 #include <vtkPolyData.h>
@@ -10,10 +10,11 @@
 
 namespace wvc {
 
-/// @brief VTK XML image and polydata files of the study folder. Writes are zlib-compressed
-/// binary appended, to a temporary beside the target, then renamed into place (IoError on
-/// failure, no temporary left). Reads capture VTK's messages and turn any failure into one
-/// InputError sentence that names the file.
+/// @brief VTK XML image and polydata files of the study folder. Writes are LZ4-compressed
+/// binary appended, to exactly the path given (StudyFolderStaging hands out temporaries and
+/// renames them into place); on failure IoError with the reason (a full disk says so) and
+/// the file removed. Reads capture VTK's messages and turn any failure into one InputError
+/// sentence that names the file.
 class StudyVtkFiles {
 public:
     static void writeImage(const std::string& path, vtkImageData* image);

@@ -194,3 +194,59 @@ TEST_F(PrepareApp, CorruptStudyIsPreparedAgainAndAForeignStudyIsRefused) {
     ASSERT_EQ(splitLines(r.err).size(), 1u) << r.err;
     EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
 }
+
+TEST_F(PrepareApp, FullDiskAndReadOnlyFolderGiveOneLineAndLeaveNoHalfStudy) {
+    // Real small file systems: tmpfs mounts in a private user and mount namespace
+    // (unshare -rm), which need no privileges where user namespaces are allowed.
+    if (runProcess({"/usr/bin/unshare", "-rm", "/bin/true"}, kTimeoutS).exitCode != 0)
+        GTEST_SKIP()
+            << "cannot mount a tmpfs here (unshare -rm failed); the full disk is "
+               "covered by StudyFolder.AWriteThatFailsLeavesTheEarlierStudyAndNoTemporaries";
+    const std::string ct = smallPhantom();
+    ASSERT_FALSE(ct.empty()) << "wvc-phantom failed";
+    const std::string dir = makeScratchDir("disk-faults");
+    ::mkdir((dir + "/full").c_str(), 0755);
+    ::mkdir((dir + "/ro").c_str(), 0755);
+    const std::string script =
+        "set -u; P='" + prepareExe() + "'; CT='" + ct + "'; D='" + dir +
+        "'\n"
+        // A disk with 300 KiB: the study (about 2 MB) does not fit.
+        "mount -t tmpfs -o size=300k tmpfs \"$D/full\" || exit 90\n"
+        "\"$P\" \"$CT\" -o \"$D/full/study\" >/dev/null 2>\"$D/full.err\"; echo $? "
+        ">\"$D/full.rc\"\n"
+        "ls -A \"$D/full\" >\"$D/full.ls\"\n"
+        // A complete study, then its file system turns read-only.
+        "mount -t tmpfs -o size=64m tmpfs \"$D/ro\" || exit 91\n"
+        "\"$P\" \"$CT\" -o \"$D/ro/study\" >/dev/null 2>&1 || exit 92\n"
+        "cp \"$D/ro/study/study.json\" \"$D/before.json\"\n"
+        "mount -o remount,ro \"$D/ro\" || exit 93\n"
+        "\"$P\" \"$CT\" -o \"$D/ro/study\" --force >/dev/null 2>\"$D/ro.err\"; echo $? "
+        ">\"$D/ro.rc\"\n"
+        "\"$P\" \"$CT\" -o \"$D/ro/new\" >/dev/null 2>\"$D/ronew.err\"; echo $? >\"$D/ronew.rc\"\n"
+        "ls -A \"$D/ro/study\" >\"$D/ro.ls\"; cmp -s \"$D/before.json\" "
+        "\"$D/ro/study/study.json\"; "
+        "echo $? >\"$D/ro.same\"\n";
+    const ProcessResult r = runProcess({"/usr/bin/unshare", "-rm", "/bin/sh", "-c", script}, 120);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto line = [&](const std::string& name) {
+        const auto lines = splitLines(readText(dir + "/" + name));
+        return lines.empty() ? std::string() : lines[0];
+    };
+    // Full disk: one clear line, a non-zero exit, and nothing left on the disk.
+    EXPECT_NE(line("full.rc"), "0");
+    EXPECT_EQ(splitLines(readText(dir + "/full.err")).size(), 1u) << readText(dir + "/full.err");
+    EXPECT_NE(line("full.err").find("no space left on the device"), std::string::npos)
+        << line("full.err");
+    EXPECT_NE(line("full.err").find("/full/study/"), std::string::npos) << line("full.err");
+    EXPECT_EQ(line("full.err").find(".tmp-"), std::string::npos) << "names the study file";
+    EXPECT_EQ(readText(dir + "/full.ls"), "") << "a half-written study was left";
+    // Read-only: one clear line each, and the study that was there is untouched.
+    EXPECT_NE(line("ro.rc"), "0");
+    EXPECT_EQ(splitLines(readText(dir + "/ro.err")).size(), 1u) << readText(dir + "/ro.err");
+    EXPECT_NE(line("ro.err").find("Read-only file system"), std::string::npos) << line("ro.err");
+    EXPECT_NE(line("ronew.rc"), "0");
+    EXPECT_NE(line("ronew.err").find("Read-only file system"), std::string::npos)
+        << line("ronew.err");
+    EXPECT_EQ(splitLines(readText(dir + "/ro.ls")).size(), 7u) << readText(dir + "/ro.ls");
+    EXPECT_EQ(line("ro.same"), "0") << "the earlier study.json changed";
+}

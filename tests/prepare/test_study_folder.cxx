@@ -14,9 +14,13 @@
 #include <vtkPointData.h>
 #include <vtkXMLImageDataWriter.h>
 
+#include <nlohmann/json.hpp>
+
 #include <atomic>
+#include <csignal>
 #include <cstring>
 #include <fstream>
+#include <sys/resource.h>
 #include <unistd.h>
 
 using namespace wvc::test;
@@ -76,6 +80,35 @@ void expectRefused(const std::string& dir, const std::string& needle) {
         EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";
     }
 }
+
+/// Rewrites study.json without its "files" key, as studies written before it look.
+void dropFileChecks(const std::string& dir) {
+    nlohmann::json j = nlohmann::json::parse(readText(dir + "/study.json"));
+    ASSERT_TRUE(j.contains("files"));
+    j.erase("files");
+    std::ofstream(dir + "/study.json", std::ios::trunc) << j.dump(2) << "\n";
+}
+
+/// Files larger than `bytes` cannot be written by this process while it lives (EFBIG):
+/// a disk that fills up during a write, without a mount.
+class FileSizeLimit {
+public:
+    explicit FileSizeLimit(rlim_t bytes) {
+        ::getrlimit(RLIMIT_FSIZE, &saved_);
+        previous_ = std::signal(SIGXFSZ, SIG_IGN);
+        rlimit limit = saved_;
+        limit.rlim_cur = bytes;
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+    }
+    ~FileSizeLimit() {
+        ::setrlimit(RLIMIT_FSIZE, &saved_);
+        std::signal(SIGXFSZ, previous_);
+    }
+
+private:
+    rlimit saved_{};
+    void (*previous_)(int) = nullptr;
+};
 
 } // namespace
 
@@ -194,6 +227,7 @@ TEST(StudyFolder, RefusesDimensionMismatchAndWrongScalarType) {
     replaceInFile(dir + "/study.json", "48,\n    48,\n    40", "48,\n    48,\n    41");
     expectRefused(dir, "dimensions");
     dir = writtenStudy("type");
+    dropFileChecks(dir); // else the replaced ct.vti is refused for its size first
     auto floatCt = vtkSmartPointer<vtkImageData>::New();
     floatCt->SetDimensions(48, 48, 40);
     floatCt->AllocateScalars(VTK_FLOAT, 1);
@@ -206,19 +240,102 @@ TEST(StudyFolder, RefusesDimensionMismatchAndWrongScalarType) {
 
 TEST(StudyFolder, RefusesTruncatedAndCorruptFiles) {
     for (const char* name : {"ct.vti", "lumen.vti", "colon.vtp", "centerline.vtp"}) {
-        const std::string dir = writtenStudy("truncated");
-        const std::string path = dir + "/" + name;
-        const std::string text = readText(path);
-        std::ofstream(path, std::ios::binary | std::ios::trunc) << text.substr(0, text.size() / 2);
-        expectRefused(dir, name);
+        for (const bool checked : {true, false}) { // also a study written before "files"
+            const std::string dir = writtenStudy("truncated");
+            if (!checked)
+                dropFileChecks(dir);
+            const std::string path = dir + "/" + name;
+            const std::string text = readText(path);
+            std::ofstream(path, std::ios::binary | std::ios::trunc)
+                << text.substr(0, text.size() / 2);
+            expectRefused(dir, checked ? std::string(name) + " is truncated" : name);
+        }
     }
+    // The CSV's own checks, on studies written before the checksums (which refuse these first).
     std::string dir = writtenStudy("csvheader");
+    dropFileChecks(dir);
     replaceInFile(dir + "/centerline.csv", "radius_mm", "r");
     expectRefused(dir, "header");
     dir = writtenStudy("csvrow");
+    dropFileChecks(dir);
     replaceInFile(dir + "/centerline.csv", "\n", "\nnot,a,row\n");
     expectRefused(dir, "line 2");
     dir = writtenStudy("csvcount");
+    dropFileChecks(dir);
     std::ofstream(dir + "/centerline.csv", std::ios::app) << "1,2,3,4,5,6,7\n";
     expectRefused(dir, "camera_count");
+}
+
+TEST(StudyFolder, StudyJsonRecordsSizeAndChecksumOfEveryFile) {
+    const std::string dir = writtenStudy("manifest");
+    const nlohmann::json j = nlohmann::json::parse(readText(dir + "/study.json"));
+    ASSERT_TRUE(j.contains("files"));
+    for (const std::string& name : kStudyFiles) {
+        if (name == "study.json")
+            continue;
+        ASSERT_TRUE(j["files"].contains(name)) << name;
+        EXPECT_EQ(j["files"][name]["bytes"].get<std::size_t>(), readText(dir + "/" + name).size());
+        EXPECT_EQ(j["files"][name]["crc32"].get<std::string>().size(), 8u);
+    }
+}
+
+TEST(StudyFolder, RefusesAVolumeWithOneByteChangedOrCutNamingTheFile) {
+    for (const char* name : {"ct.vti", "lumen.vti", "distance.vti"}) {
+        std::string dir = writtenStudy("altered");
+        std::string text = readText(dir + "/" + name);
+        text[text.size() / 2] = static_cast<char>(text[text.size() / 2] ^ 0x01); // same size
+        std::ofstream(dir + "/" + name, std::ios::binary | std::ios::trunc) << text;
+        expectRefused(dir, std::string("study file ") + name + " is damaged or altered");
+        dir = writtenStudy("cut");
+        text = readText(dir + "/" + name);
+        std::ofstream(dir + "/" + name, std::ios::binary | std::ios::trunc)
+            << text.substr(0, text.size() - 1);
+        expectRefused(dir, std::string("study file ") + name + " is truncated: ");
+    }
+    const std::string dir = writtenStudy("outside");
+    replaceInFile(dir + "/study.json", "\"ct.vti\": {", "\"../ct.vti\": {");
+    expectRefused(dir, "outside the folder");
+}
+
+TEST(StudyFolder, AStudyWrittenBeforeTheChecksumsStillOpens) {
+    const std::string dir = writtenStudy("legacy");
+    dropFileChecks(dir);
+    const wvc::Study s = wvc::StudyFolder::read(dir);
+    EXPECT_EQ(s.info.cameraCount, preparedTube().info.cameraCount);
+}
+
+TEST(StudyFolder, AWriteThatFailsLeavesTheEarlierStudyAndNoTemporaries) {
+    const std::string dir = writtenStudy("fullwrite");
+    const std::string before = readText(dir + "/study.json");
+    std::string message;
+    {
+        FileSizeLimit limit(16 * 1024); // ct.vti is larger: the disk "fills up" while writing
+        try {
+            wvc::StudyFolder::write(dir, preparedTube());
+        } catch (const wvc::IoError& e) {
+            message = e.what();
+        }
+    }
+    EXPECT_NE(message.find("cannot write"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_EQ(listDir(dir), kStudyFiles);             // no temporaries left
+    EXPECT_EQ(readText(dir + "/study.json"), before); // the earlier study, untouched
+    EXPECT_NO_THROW(wvc::StudyFolder::read(dir));
+    // Into a new folder: nothing at all is left.
+    const std::string root = makeScratchDir("fullwrite-new");
+    {
+        FileSizeLimit limit(16 * 1024);
+        EXPECT_THROW(wvc::StudyFolder::write(root + "/a/b/study", preparedTube()), wvc::IoError);
+    }
+    EXPECT_FALSE(isDirectory(root + "/a"));
+}
+
+TEST(StudyFolder, LeftoverTemporariesOfAnInterruptedWriteAreRemoved) {
+    const std::string dir = writtenStudy("leftover");
+    std::ofstream(dir + "/ct.vti.tmp-999999-3") << "half a volume";
+    std::ofstream(dir + "/notes.txt") << "the user's own file stays";
+    wvc::StudyFolder::write(dir, preparedTube());
+    std::vector<std::string> expected = kStudyFiles;
+    expected.insert(expected.begin() + 6, "notes.txt");
+    EXPECT_EQ(listDir(dir), expected);
 }

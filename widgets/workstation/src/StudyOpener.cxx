@@ -91,7 +91,6 @@ StudyOpener::Outcome StudyOpener::run(const QString& path, const QString& series
         options.dicomSeries = series.toStdString();
         Study study = prepareStudy(input, options, progress);
         progress.check();
-        QDir().mkpath(folder);
         StudyFolder::write(folder.toStdString(), study);
         out.study = std::make_shared<Study>(std::move(study));
     } catch (const CancelledError&) {
