@@ -14,6 +14,7 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace {
@@ -38,6 +39,16 @@ void quitOnSignals(QCoreApplication& app) {
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     std::signal(SIGPIPE, SIG_IGN);
+}
+
+/// A connection flood must meet the connection caps, not the descriptor limit: raise the
+/// soft limit on open files to the hard one.
+void raiseOpenFileLimit() {
+    rlimit limit{};
+    if (::getrlimit(RLIMIT_NOFILE, &limit) == 0 && limit.rlim_cur < limit.rlim_max) {
+        limit.rlim_cur = limit.rlim_max;
+        ::setrlimit(RLIMIT_NOFILE, &limit);
+    }
 }
 
 void flushBriefly(QCoreApplication& app) {
@@ -68,6 +79,7 @@ wvc::ServerConfig configFor(const wvc::ServerOptions& o, const wvc::Study& study
 }
 
 int run(int argc, char** argv) {
+    raiseOpenFileLimit();
     QCoreApplication app(argc, argv);
     const wvc::ServerOptions options =
         wvc::ServerOptions::parse(std::vector<std::string>(argv + 1, argv + argc));

@@ -2,6 +2,8 @@
 # worker (round-robin, backpressure), series + rollback, intermediate frames, token and TLS.
 # Qt Core + Network; frames come only through wvc::FrameSource, so no VTK here.
 add_library(wvc_server STATIC
+  src/AuthFailureThrottle.cxx
+  src/ConnectionAdmission.cxx
   src/ChannelListener.cxx
   src/ClientSession.cxx
   src/CommandPlanner.cxx

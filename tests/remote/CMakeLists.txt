@@ -3,6 +3,8 @@ wvc_add_test(NAME test_protocol LABEL remote SOURCES test_protocol.cxx
   LIBS wvc_protocol GTest::gtest_main TIMEOUT 60)
 wvc_add_test(NAME test_drag_positions LABEL remote SOURCES test_drag_positions.cxx
   LIBS wvc_protocol GTest::gtest_main TIMEOUT 30)
+wvc_add_test(NAME test_server_limits LABEL unit SOURCES test_server_limits.cxx
+  LIBS wvc_server GTest::gtest_main TIMEOUT 30)
 
 # Server library tests: the real StreamServer on 127.0.0.1, port 0, with a FrameSource
 # double (ServerTestSupport) and a raw protocol client.
@@ -11,7 +13,8 @@ target_link_libraries(wvc_server_test_support PUBLIC wvc_server wvc_codecs Qt5::
   GTest::gtest)
 wvc_add_test(NAME test_server_session LABEL remote SOURCES test_server_session.cxx
   LIBS wvc_server_test_support TIMEOUT 120)
-wvc_add_test(NAME test_server_hostile LABEL remote SOURCES test_server_hostile.cxx
+wvc_add_test(NAME test_server_hostile LABEL remote
+  SOURCES test_server_hostile.cxx HostilePeers.cxx ServerProcess.cxx
   LIBS wvc_server_test_support TIMEOUT 120)
 wvc_add_test(NAME test_server_viewers LABEL remote SOURCES test_server_viewers.cxx
   LIBS wvc_server_test_support TIMEOUT 60)
@@ -26,7 +29,21 @@ if(TARGET wvc-server)
   set_tests_properties(test_server_e2e PROPERTIES FIXTURES_REQUIRED small_study)
   add_dependencies(test_server_e2e wvc-server)
 endif()
+if(TARGET wvc-server)
+  # The real server under hostile clients (HostilePeers: raw sockets from 127.0.0.2 ...).
+  wvc_add_test(NAME test_server_under_attack LABEL remote
+    SOURCES test_server_under_attack.cxx HostilePeers.cxx ServerProcess.cxx
+    LIBS wvc_server_test_support TIMEOUT 300)
+  set_tests_properties(test_server_under_attack PROPERTIES FIXTURES_REQUIRED small_study)
+  add_dependencies(test_server_under_attack wvc-server)
+endif()
 if(TARGET wvc-server AND TARGET wvc-client)
+  # SIGTERM/SIGINT (graceful) and SIGKILL (the headless client's one line).
+  wvc_add_test(NAME test_server_shutdown LABEL remote
+    SOURCES test_server_shutdown.cxx ServerProcess.cxx
+    LIBS wvc_server_test_support TIMEOUT 180)
+  set_tests_properties(test_server_shutdown PROPERTIES FIXTURES_REQUIRED small_study)
+  add_dependencies(test_server_shutdown wvc-server wvc-client)
   wvc_add_test(NAME test_server_client_e2e LABEL remote
     SOURCES test_server_client_e2e.cxx ServerProcess.cxx
     LIBS wvc_server_test_support nlohmann_json::nlohmann_json TIMEOUT 240)

@@ -4,6 +4,7 @@
 #include <QElapsedTimer>
 #include <QRegularExpression>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +75,30 @@ std::string ServerProcess::log() const {
     std::stringstream text;
     text << in.rdbuf();
     return text.str();
+}
+
+long processRssKiB(qint64 pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("VmRSS:", 0) == 0)
+            return std::atol(line.c_str() + 6);
+    return 0;
+}
+
+long ServerProcess::rssKiB() const {
+    return running() ? processRssKiB(pid()) : 0;
+}
+
+void ServerProcess::signal(int signal) {
+    if (running())
+        ::kill(static_cast<pid_t>(process_.processId()), signal);
+}
+
+int ServerProcess::waitExit(int timeoutMs) {
+    if (running() && !process_.waitForFinished(timeoutMs))
+        return -1;
+    return process_.exitStatus() == QProcess::NormalExit ? process_.exitCode() : -1;
 }
 
 int ServerProcess::terminate() {

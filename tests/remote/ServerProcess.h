@@ -29,6 +29,16 @@ public:
     std::string log() const;
     /// SIGTERM, then waits; returns the exit code (-1 when it crashed or hung).
     int terminate();
+    /// Sends `signal` (SIGINT, SIGKILL ...) without waiting.
+    void signal(int signal);
+    /// Waits up to `timeoutMs` for the process to end; returns its exit code, -1 when it
+    /// was killed by a signal or is still running.
+    int waitExit(int timeoutMs);
+    bool running() const { return process_.state() != QProcess::NotRunning; }
+    /// The process id (0 when not running).
+    qint64 pid() const { return process_.processId(); }
+    /// Its resident memory now, from /proc (KiB; 0 when not running).
+    long rssKiB() const;
 
 private:
     QProcess process_;
@@ -39,6 +49,8 @@ private:
     std::uint16_t port_ = 0;
 };
 
+/// Resident memory of process `pid` from /proc/PID/status (KiB; 0 when it is gone).
+long processRssKiB(qint64 pid);
 /// The prepared small phantom study of the `small_study` ctest fixture, or "" if missing.
 std::string smallStudyDir();
 /// A fresh scratch folder under WVC_TEST_TMP.

@@ -104,6 +104,14 @@ bool ServerFixture::logged(const std::string& text) const {
     return false;
 }
 
+int ServerFixture::loggedCount(const std::string& text) const {
+    std::lock_guard<std::mutex> lock(logMutex_);
+    int n = 0;
+    for (const std::string& line : log_)
+        n += line.find(text) != std::string::npos ? 1 : 0;
+    return n;
+}
+
 int ServerFixture::clientCount() {
     int count = 0;
     QMetaObject::invokeMethod(

@@ -66,6 +66,8 @@ public:
     std::shared_ptr<FakeStats> stats() const { return stats_; }
     /// True when some logged line contains `text`.
     bool logged(const std::string& text) const;
+    /// How many logged lines contain `text`.
+    int loggedCount(const std::string& text) const;
     int clientCount();
 
 private:

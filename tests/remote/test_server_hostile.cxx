@@ -1,12 +1,16 @@
 // Hostile and careless clients: each closes only its own connection (with a logged reason)
 // while a well-behaved client keeps getting frames; a stalled client does not hold others up.
+#include "HostilePeers.h"
 #include "ServerTestSupport.h"
 
 #include "wvc/protocol/MessageEncoder.h"
 
 #include <gtest/gtest.h>
 
+#include <QElapsedTimer>
+
 #include <functional>
+#include <thread>
 
 using namespace wvc;
 using namespace wvc::protocol;
@@ -166,10 +170,10 @@ TEST(ServerHostile, StalledClientDoesNotSlowAnother) {
     for (std::size_t i = 0; i < got.size(); ++i)
         EXPECT_EQ(got[i].cameraIndex, static_cast<int>(i) + 1);
     // The stalled client asked for 200 full frames; rendering for it stopped once its
-    // unsent bytes passed the 8 MiB limit (plus what the kernel buffers took).
+    // unsent frames reached the limit of 3 (plus what the kernel buffers took).
     const int stalledFrames = server.stats()->fullRenders.load();
     RecordProperty("stalled_frames_rendered", stalledFrames);
-    EXPECT_LT(stalledFrames, 60);
+    EXPECT_LE(stalledFrames, 6); // a few frames, whatever their size
     EXPECT_GT(stalledFrames, 0);
     EXPECT_EQ(server.clientCount(), 2);
 }
@@ -226,4 +230,93 @@ TEST(ServerHostile, ClientThatSendsButNeverReadsIsCut) {
     EXPECT_TRUE(server.logged("results waiting for a client that does not read"));
     expectStillServed(good);
     EXPECT_EQ(server.clientCount(), 1);
+}
+
+TEST(ServerHostile, ConnectionsPerAddressAreCapped) {
+    ServerLimits limits = ServerFixture::testLimits();
+    limits.admission = {0, 3};
+    ServerFixture server(60, limits);
+    TestClient good; // two connections from 127.0.0.1
+    good.connect(server.port(), server.token());
+    auto third = std::make_unique<RawChannel>();
+    ASSERT_TRUE(third->connectTo(server.port()));
+    RawChannel fourth;
+    ASSERT_TRUE(fourth.connectTo(server.port()));
+    std::optional<Message> last;
+    EXPECT_TRUE(fourth.waitClosed(1000, &last)); // at once
+    ASSERT_TRUE(last && std::holds_alternative<Refusal>(*last));
+    EXPECT_EQ(std::get<Refusal>(*last).reason, RefusalReason::ServerFull);
+    EXPECT_EQ(std::get<Refusal>(*last).text, "more than 3 connections from 127.0.0.1");
+    EXPECT_TRUE(server.logged("over the caps"));
+    // Another address is not held up by this one's connections.
+    RawSession other;
+    EXPECT_TRUE(other.open("127.0.0.2", server.port(), server.token()));
+    other.close();
+    expectStillServed(good);
+    // A connection that goes away gives its place back.
+    third.reset();
+    QThread::msleep(300);
+    RawChannel again;
+    ASSERT_TRUE(again.connectTo(server.port()));
+    Hello hello;
+    hello.token = server.token();
+    again.send(hello);
+    const std::optional<Message> answer = again.next(3000);
+    EXPECT_TRUE(answer && std::holds_alternative<Welcome>(*answer));
+}
+
+TEST(ServerHostile, RepeatedWrongTokensAreSlowedDownAndLoggedSparingly) {
+    ServerLimits limits = ServerFixture::testLimits();
+    limits.authThrottle = {1, 300, 1200, 60000, 100};
+    ServerFixture server(60, limits);
+    std::vector<double> answeredAfterS;
+    for (int i = 0; i < 7; ++i) {
+        RawChannel bad;
+        ASSERT_TRUE(bad.connectTo(server.port()));
+        Hello hello;
+        hello.token = "guess-" + std::to_string(i);
+        QElapsedTimer t;
+        t.start();
+        bad.send(hello);
+        const std::optional<Message> m = bad.next(5000);
+        ASSERT_TRUE(m && std::holds_alternative<Refusal>(*m));
+        EXPECT_EQ(std::get<Refusal>(*m).reason, RefusalReason::BadToken);
+        answeredAfterS.push_back(t.elapsed() / 1000.0);
+    }
+    EXPECT_LT(answeredAfterS[0], 0.25);
+    EXPECT_GE(answeredAfterS[1], 0.28); // then 0.3, 0.6, 1.2, 1.2 ... s
+    EXPECT_GE(answeredAfterS[2], 0.58);
+    EXPECT_GE(answeredAfterS[3], 1.15);
+    EXPECT_GE(answeredAfterS[6], 1.15);
+    EXPECT_LT(answeredAfterS[6], 2.5);
+    // Failures 1, 2 and 4 are logged, the others not: a loop cannot flood the log.
+    EXPECT_EQ(server.loggedCount("wrong access token from 127.0.0.1"), 3);
+    EXPECT_TRUE(server.logged("(failure 4; answered after 1200 ms)"));
+    // The right token is answered at once, and ends the run.
+    QElapsedTimer t;
+    t.start();
+    TestClient good;
+    good.connect(server.port(), server.token());
+    EXPECT_LT(t.elapsed(), 1000);
+    expectStillServed(good);
+}
+
+TEST(ServerHostile, AViewerThatStopsReadingIsClosedAfterTheStallTimeout) {
+    ServerLimits limits = ServerFixture::testLimits();
+    limits.stalledSendTimeoutMs = 1500;
+    ServerFixture server(400, limits);
+    TestClient good;
+    good.connect(server.port(), server.token());
+    RawSession greedy; // raw full frames, never read
+    ASSERT_TRUE(greedy.open("127.0.0.2", server.port(), server.token()));
+    greedy.send(play(20));
+    QElapsedTimer t;
+    t.start();
+    while (server.clientCount() > 1 && t.elapsed() < 8000) {
+        sendAll(greedy.command, MessageEncoder::encode(KeepAlive{})); // it does talk
+        QThread::msleep(100);
+    }
+    EXPECT_EQ(server.clientCount(), 1);
+    EXPECT_TRUE(server.logged("unsent bytes for 1 s (not reading, or gone)"));
+    expectStillServed(good);
 }

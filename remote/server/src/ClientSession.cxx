@@ -12,14 +12,14 @@ ClientSession::ClientSession(std::uint32_t id, const protocol::Secret& secret,
 }
 
 bool ClientSession::hasReadyJob() {
-    if (closed.load() || backlog() >= limits_.sendQueueBytes)
+    if (closed.load() || backpressured())
         return false;
     std::lock_guard<std::mutex> lock(mutex_);
     return !state_.jobs.empty();
 }
 
 bool ClientSession::popJob(FrameJob& out) {
-    if (closed.load() || backlog() >= limits_.sendQueueBytes)
+    if (closed.load() || backpressured())
         return false;
     std::lock_guard<std::mutex> lock(mutex_);
     if (state_.jobs.empty())

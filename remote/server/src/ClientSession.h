@@ -87,6 +87,10 @@ public:
     std::atomic<std::int64_t> inFlightBytes{0};
     /// The socket's own unsent bytes, updated by the network thread.
     std::atomic<std::int64_t> socketBacklog{0};
+    /// Frames produced by the render worker and not yet handed to the socket.
+    std::atomic<int> inFlightFrames{0};
+    /// Frames handed to the socket and not yet all taken by the kernel (network thread).
+    std::atomic<int> socketFrames{0};
     /// Commands submitted to the command thread and not processed yet.
     std::atomic<int> queuedCommands{0};
     std::atomic<bool> closed{false};
@@ -94,6 +98,11 @@ public:
     ViewerTraffic traffic;
 
     std::int64_t backlog() const { return inFlightBytes.load() + socketBacklog.load(); }
+    int backlogFrames() const { return inFlightFrames.load() + socketFrames.load(); }
+    /// Over either send limit: no rendering for this client until it reads.
+    bool backpressured() const {
+        return backlog() >= limits_.sendQueueBytes || backlogFrames() >= limits_.maxUnsentFrames;
+    }
 
 private:
     const std::uint32_t id_;

@@ -1,16 +1,18 @@
 #pragma once
 /// @file Connection.h
 /// @brief Private: one accepted TCP (or TLS) connection on the network thread: incremental
-/// parsing with the protocol's limits, handshake and idle timeouts, a message rate limit,
-/// and closing with a logged reason.
+/// parsing with the protocol's limits, handshake, idle and stalled-send timeouts, a message
+/// rate limit, its place under the connection caps, and closing with a logged reason.
 
 #include "wvc/protocol/MessageParser.h"
+#include "wvc/server/ConnectionAdmission.h"
 #include "wvc/server/ServerConfig.h"
 
 #include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
 
+#include <deque>
 #include <functional>
 #include <string>
 
@@ -34,15 +36,22 @@ class Connection : public QObject {
 public:
     enum class Role { Pending, Rendering, Command };
 
+    /// `ticket`: the connection's place under the caps, given back when it is destroyed.
     Connection(QTcpSocket* socket, const ServerLimits& limits, ConnectionEvents& events,
-               std::function<void(const std::string&)> log);
+               std::function<void(const std::string&)> log,
+               ConnectionAdmission::Ticket ticket = {});
 
     void send(const protocol::Message& message);
-    void sendBytes(const std::vector<std::uint8_t>& bytes);
-    /// Sends a Refusal, logs the reason and closes.
-    void refuse(protocol::RefusalReason reason, const std::string& text);
-    /// Logs the reason and closes (pending output is flushed for a moment first).
-    void close(const std::string& reason);
+    /// `frame`: the bytes are one Frame message (counted by unsentFrames()).
+    void sendBytes(const std::vector<std::uint8_t>& bytes, bool frame = false);
+    /// Sends a Refusal, logs the reason (unless `logIt` is false) and closes.
+    void refuse(protocol::RefusalReason reason, const std::string& text, bool logIt = true);
+    /// Ignores the peer from now on and refuses after `delayMs` (a throttled wrong token).
+    void refuseAfter(int delayMs, protocol::RefusalReason reason, const std::string& text,
+                     bool logIt);
+    /// Logs the reason (unless `logIt` is false) and closes (pending output is flushed for a
+    /// moment first).
+    void close(const std::string& reason, bool logIt = true);
 
     bool isClosed() const { return closed_; }
     Role role() const { return role_; }
@@ -51,11 +60,16 @@ public:
     void attach(Role role, std::uint32_t id);
     /// "ADDR:PORT" of the peer.
     const std::string& peer() const { return peer_; }
+    /// The peer's IP address alone (IPv4-mapped IPv6 addresses as IPv4).
+    const std::string& peerAddress() const { return peerAddress_; }
     /// Bytes written to the socket and not yet sent.
     std::int64_t unsentBytes() const;
+    /// Frames written to the socket that the kernel has not taken in full yet.
+    int unsentFrames() const { return closed_ ? 0 : static_cast<int>(frameEnds_.size()); }
 
 private:
     void readAvailable();
+    void onBytesWritten(qint64 bytes);
     void shutdownWrite();
     bool withinRate();
     QTcpSocket* socket_;
@@ -65,13 +79,26 @@ private:
     protocol::MessageParser parser_{protocol::Sender::Client};
     QTimer handshakeTimer_;
     QTimer idleTimer_;
+    QTimer stallTimer_; ///< runs while unsent bytes wait and the peer takes none
     QElapsedTimer rateWindow_;
     int messagesInWindow_ = 0;
     Role role_ = Role::Pending;
     std::uint32_t clientId_ = 0;
     bool closed_ = false;
+    bool refusing_ = false; ///< a refusal is scheduled; the peer is not listened to
     bool writeShutDown_ = false;
     std::string peer_;
+    std::string peerAddress_;
+    ConnectionAdmission::Ticket ticket_;
+    std::int64_t bytesQueued_ = 0;       ///< all bytes handed to the socket
+    std::int64_t bytesTaken_ = 0;        ///< of them, taken by the kernel
+    std::deque<std::int64_t> frameEnds_; ///< bytesQueued_ at the end of each unsent frame
 };
+
+/// The peer's IP address of `socket` as text, IPv4-mapped IPv6 addresses as IPv4.
+std::string peerAddressOf(const QTcpSocket& socket);
+/// Sets keep-alive probing and TCP_USER_TIMEOUT on an accepted socket so that the kernel
+/// notices a peer that is gone without a word within about `deadPeerMs` (0: no change).
+void setDeadPeerDetection(qintptr descriptor, int deadPeerMs);
 
 } // namespace wvc

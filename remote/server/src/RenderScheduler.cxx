@@ -78,8 +78,10 @@ void RenderScheduler::deliverMessage(ClientSession& session, const protocol::Mes
     auto bytes =
         std::make_shared<std::vector<std::uint8_t>>(protocol::MessageEncoder::encode(message));
     const std::size_t size = bytes->size();
-    if (const auto* frame = std::get_if<protocol::Frame>(&message))
+    if (const auto* frame = std::get_if<protocol::Frame>(&message)) {
         session.traffic.record(frame->width, frame->height, size); // before the client has it
+        ++session.inFlightFrames;
+    }
     session.inFlightBytes += static_cast<std::int64_t>(size);
     deliver_(session.id(), std::move(bytes));
 }

@@ -27,7 +27,8 @@ std::string randomToken() {
 } // namespace
 
 StreamServerCore::StreamServerCore(ServerConfig config, RenderWorker& worker, QObject* owner)
-    : config_(std::move(config)), worker_(worker), owner_(owner) {
+    : config_(std::move(config)), worker_(worker), owner_(owner),
+      admission_(config_.limits.admission), tokenThrottle_(config_.limits.authThrottle) {
     if (config_.token.empty())
         config_.token = randomToken();
     if (config_.token.size() > protocol::kMaxTokenBytes)
@@ -104,14 +105,31 @@ int StreamServerCore::pendingConnections() const {
 
 void StreamServerCore::acceptPending() {
     while (QTcpSocket* socket = listener_->nextPendingConnection()) {
-        auto* connection = new Connection(socket, config_.limits, *this, config_.log);
+        std::string why;
+        std::optional<ConnectionAdmission::Ticket> ticket =
+            admission_.admit(peerAddressOf(*socket), &why);
+        auto* connection =
+            new Connection(socket, config_.limits, *this, config_.log,
+                           ticket ? std::move(*ticket) : ConnectionAdmission::Ticket{});
         connection->setParent(owner_);
         connections_.insert(connection);
         if (stopping_)
             connection->refuse(RefusalReason::ShuttingDown, "server shutting down");
+        else if (!ticket)
+            refuseOverCap(*connection, why);
         else if (pendingConnections() > config_.limits.maxPendingConnections)
-            connection->refuse(RefusalReason::ServerFull, "too many connections in handshake");
+            refuseOverCap(*connection, "too many connections in handshake");
     }
+}
+
+void StreamServerCore::refuseOverCap(Connection& c, const std::string& why) {
+    // A connection flood must not flood the log as well: the 1st, 2nd, 4th, 8th ... refusal.
+    ++refusedOverCaps_;
+    const bool logIt = (refusedOverCaps_ & (refusedOverCaps_ - 1)) == 0;
+    if (logIt)
+        log("refused " + std::to_string(refusedOverCaps_) + " connection(s) over the caps so " +
+            "far; the last from " + c.peer() + ": " + why);
+    c.refuse(RefusalReason::ServerFull, why, false);
 }
 
 void StreamServerCore::onMessage(Connection& c, protocol::Message&& message) {

@@ -10,6 +10,8 @@
 #include "Connection.h"
 #include "RenderScheduler.h"
 
+#include "wvc/server/AuthFailureThrottle.h"
+#include "wvc/server/ConnectionAdmission.h"
 #include "wvc/server/RenderWorker.h"
 #include "wvc/server/ServerConfig.h"
 #include "wvc/server/ViewerStatus.h"
@@ -55,6 +57,8 @@ private:
         std::string name;
     };
     void acceptPending();
+    void refuseOverCap(Connection& c, const std::string& why);
+    void refuseToken(Connection& c);
     SessionSettings settingsFor(const protocol::Hello& hello) const;
     int pendingConnections() const;
     void handleHello(Connection& c, const protocol::Hello& hello);
@@ -69,6 +73,10 @@ private:
     ServerConfig config_;
     RenderWorker& worker_;
     QObject* owner_;
+    /// The caps and the token throttle; every endpoint of this server goes through them.
+    ConnectionAdmission admission_;
+    AuthFailureThrottle tokenThrottle_;
+    std::uint64_t refusedOverCaps_ = 0; ///< connections refused by admission_, for the log
     std::unique_ptr<ChannelListener> listener_;
     std::shared_ptr<RenderScheduler> scheduler_;
     std::unique_ptr<CommandProcessor> commands_;

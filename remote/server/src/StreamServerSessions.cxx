@@ -49,11 +49,21 @@ protocol::Welcome StreamServerCore::welcomeFor(const ClientSession& session) con
     return w;
 }
 
+void StreamServerCore::refuseToken(Connection& c) {
+    const AuthFailureThrottle::Verdict verdict = tokenThrottle_.recordFailure(c.peerAddress());
+    if (verdict.log)
+        log(AuthFailureThrottle::describe(c.peerAddress(), verdict));
+    // Held refusals count against the caps, so guessing in a loop gets nowhere fast.
+    c.refuseAfter(static_cast<int>(verdict.delay.count()), RefusalReason::BadToken,
+                  "wrong access token", verdict.log);
+}
+
 void StreamServerCore::handleHello(Connection& c, const protocol::Hello& hello) {
     if (!sameBytes(hello.token, config_.token)) {
-        c.refuse(RefusalReason::BadToken, "wrong access token");
+        refuseToken(c);
         return;
     }
+    tokenThrottle_.recordSuccess(c.peerAddress());
     if (hello.protocolVersion != protocol::kProtocolVersion) {
         c.refuse(RefusalReason::VersionMismatch,
                  "protocol version " + std::to_string(hello.protocolVersion) + " unsupported");
@@ -224,9 +234,14 @@ void StreamServerCore::deliver(std::uint32_t id, const std::vector<std::uint8_t>
         return;
     ClientSession& session = *it->second.session;
     Connection* rendering = it->second.rendering;
-    rendering->sendBytes(bytes);
+    const bool frame = bytes.size() >= protocol::kHeaderSize &&
+                       bytes[6] == static_cast<std::uint8_t>(protocol::MessageType::Frame);
+    rendering->sendBytes(bytes, frame);
     session.socketBacklog.store(rendering->unsentBytes());
+    session.socketFrames.store(rendering->unsentFrames());
     session.inFlightBytes -= static_cast<std::int64_t>(bytes.size());
+    if (frame)
+        --session.inFlightFrames;
 }
 
 void StreamServerCore::onBytesWritten(Connection& c) {
@@ -237,7 +252,8 @@ void StreamServerCore::onBytesWritten(Connection& c) {
         return;
     ClientSession& session = *it->second.session;
     session.socketBacklog.store(c.unsentBytes());
-    if (session.backlog() < config_.limits.sendQueueBytes)
+    session.socketFrames.store(c.unsentFrames());
+    if (!session.backpressured())
         scheduler_->wake();
 }
 

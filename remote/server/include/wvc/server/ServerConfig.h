@@ -3,6 +3,9 @@
 /// @brief Everything a StreamServer is started with: address, token, TLS files, the study's
 /// summary sent in Welcome, and the hard limits that keep hostile clients bounded.
 
+#include "wvc/server/AuthFailureThrottle.h"
+#include "wvc/server/ConnectionAdmission.h"
+
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -21,15 +24,30 @@ struct StudySummary {
 
 /// @brief Hard limits per connection and per client (docs/PROTOCOL.md, "Limits").
 struct ServerLimits {
-    int handshakeTimeoutMs = 5000;         ///< hello, and the command channel after Welcome
-    int idleTimeoutMs = 120000;            ///< a connection silent this long is closed
+    int handshakeTimeoutMs = 10000; ///< hello, and the command channel after Welcome
+    int idleTimeoutMs = 120000;     ///< a connection silent this long is closed
+    /// A connection whose unsent bytes make no progress this long is closed (a viewer that
+    /// stopped reading, or one that is gone without a word: a half-open connection).
+    int stalledSendTimeoutMs = 30000;
+    /// TCP_USER_TIMEOUT and keep-alive probing of accepted sockets: the kernel gives up on a
+    /// peer that acknowledges nothing for this long (0 leaves the system's defaults).
+    int tcpDeadPeerMs = 30000;
+    AdmissionLimits admission;             ///< open connections, in total and per address
+    AuthThrottleLimits authThrottle;       ///< wrong tokens from one address
     int maxClients = 64;                   ///< sessions at once
     int maxPendingConnections = 128;       ///< connections that have not finished their hello
     int maxQueuedCommands = 256;           ///< commands waiting for the command thread, per client
     int maxMessagesPerSecond = 1000;       ///< per connection
-    std::int64_t sendQueueBytes = 8 << 20; ///< unsent bytes above which rendering pauses
-    int maxPendingFrames = 2048;           ///< planned, unrendered frames per client
-    int historyFrames = 4096;              ///< frame states remembered for Pause, per client
+    std::int64_t sendQueueBytes = 2 << 20; ///< unsent bytes above which rendering pauses
+    /// Frames waiting in the send queue (rendered, not yet taken by the kernel) above which
+    /// rendering for that viewer pauses: a viewer that stops reading, or a slow link, costs
+    /// the renderer a few frames, whatever their size.
+    int maxUnsentFrames = 3;
+    /// SO_SNDBUF of accepted sockets: what the kernel holds beyond sendQueueBytes for a
+    /// viewer that does not read (0 leaves the system's autotuning, several MiB on loopback).
+    int socketSendBufferBytes = 256 << 10;
+    int maxPendingFrames = 2048; ///< planned, unrendered frames per client
+    int historyFrames = 4096;    ///< frame states remembered for Pause, per client
 };
 
 /// @brief Codec and frame size a server gives every new viewer (the workstation's serve panel).
