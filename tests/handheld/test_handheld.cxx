@@ -1,5 +1,6 @@
 /// The handheld window as a user drives it, against a real wvc-server on 127.0.0.1.
 
+#include "wvc/client/ReconnectingSession.h"
 #include "wvc/client/RemoteSession.h"
 #include "wvc/codecs/ImageQuality.h"
 #include "wvc/widgets/ControlPanel.h"
@@ -235,18 +236,35 @@ private slots:
                 [&frames](DecodedFramePtr f) { frames.push_back(f); });
         w.connectTo(s);
         QTRY_VERIFY_WITH_TIMEOUT(!frames.empty() && w.session()->isIdle(), 60000);
+        // The viewer's own settings and where it is: all of it must come back.
+        w.session()->setMainView(ViewType::Axial);
+        w.session()->setSeriesLength(3);
+        w.session()->setFrameSize(protocol::FrameSizeMode::Half);
+        w.session()->setDirection(-1);
         w.session()->step(7);
-        QTRY_VERIFY_WITH_TIMEOUT(frames.back()->info.cameraIndex == 7 && w.session()->isIdle(),
-                                 60000);
-        first.kill(); // the server goes away under the viewer
+        w.session()->flip();
+        QTRY_VERIFY_WITH_TIMEOUT(frames.back()->info.flipped && w.session()->isIdle(), 60000);
+        QCOMPARE(frames.back()->info.cameraIndex, 7);
+        first.kill(); // SIGKILL: the server goes away under the viewer
         first.waitForFinished(10000);
-        QTRY_VERIFY_WITH_TIMEOUT(w.message().contains("Reconnecting"), 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.message().contains("Reconnecting in"), 30000);
+        // It keeps trying, waiting longer each time (backoff).
+        QTRY_VERIFY_WITH_TIMEOUT(w.message().contains("(try 3)"), 30000);
         const size_t before = frames.size();
         QProcess second;
         startServer(second);
-        QTRY_VERIFY_WITH_TIMEOUT(frames.size() > before, 60000);
-        QCOMPARE(frames.back()->info.cameraIndex, 7); // resumed at the frame it was on
+        QTRY_VERIFY_WITH_TIMEOUT(frames.size() > before && w.session()->isIdle(), 60000);
+        const protocol::Frame& info = frames.back()->info;
+        QCOMPARE(info.cameraIndex, 7); // resumed at the frame it was on
+        QVERIFY(info.flipped);
+        QCOMPARE(info.direction, std::int8_t(-1));
+        QCOMPARE(info.mainView, ViewType::Axial);
+        QCOMPARE(info.size, FrameSize::Half);
+        QCOMPARE(w.session()->lastDone().seriesLength, std::uint16_t(3));
+        QCOMPARE(w.controlPanel()->seriesLength(), 3);
+        QVERIFY(!w.controlPanel()->isForward());
         QVERIFY(w.message().isEmpty());
+        QCOMPARE(w.connection()->reconnects(), 1);
         second.terminate();
         second.waitForFinished(10000);
     }

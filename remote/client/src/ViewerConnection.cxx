@@ -202,6 +202,8 @@ void ViewerConnection::onRefusal(const Refusal& refusal) {
                                  text.isEmpty() ? QString() : " (" + text + ")");
     if (refusal.reason == RefusalReason::VersionMismatch)
         return fail(ViewerErrorKind::VersionMismatch, why);
+    if (refusal.reason == RefusalReason::ShuttingDown) // its goodbye: worth another try later
+        return fail(ViewerErrorKind::ServerGone, serverName() + " is shutting down");
     fail(ViewerErrorKind::Refused, why);
 }
 

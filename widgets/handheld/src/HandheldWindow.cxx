@@ -1,5 +1,6 @@
 #include "wvc/widgets/HandheldWindow.h"
 
+#include "wvc/client/ReconnectingSession.h"
 #include "wvc/client/RemoteSession.h"
 #include "wvc/codecs/ImageQuality.h"
 #include "wvc/widgets/ControlPanel.h"
@@ -18,13 +19,11 @@ namespace wvc {
 
 namespace {
 constexpr int kDragFlushMs = 80;
-constexpr int kReconnectMs = 2000;
-constexpr int kMaxReconnectTries = 30;
 } // namespace
 
 HandheldWindow::HandheldWindow(Screen screen, QWidget* parent)
-    : QWidget(parent), screen_(screen), view_(new FrameView(this)), panel_(new ControlPanel(this)),
-      dragTimer_(new QTimer(this)), reconnectTimer_(new QTimer(this)) {
+    : QWidget(parent), screen_(screen), viewer_(new ReconnectingSession(this)),
+      view_(new FrameView(this)), panel_(new ControlPanel(this)), dragTimer_(new QTimer(this)) {
     setWindowTitle(tr("wvc handheld"));
     auto* column = new QVBoxLayout(this);
     column->setContentsMargins(0, 0, 0, 0);
@@ -39,8 +38,10 @@ HandheldWindow::HandheldWindow(Screen screen, QWidget* parent)
     }
     dragTimer_->setInterval(kDragFlushMs);
     connect(dragTimer_, &QTimer::timeout, this, [this] { flushDrag(false); });
-    reconnectTimer_->setSingleShot(true);
-    connect(reconnectTimer_, &QTimer::timeout, this, [this] { connectTo(settings_); });
+    connect(viewer_, &ReconnectingSession::sessionStarted, this, &HandheldWindow::wireSession);
+    connect(viewer_, &ReconnectingSession::ready, this, &HandheldWindow::onReady);
+    connect(viewer_, &ReconnectingSession::reconnecting, this, &HandheldWindow::onReconnecting);
+    connect(viewer_, &ReconnectingSession::failed, this, &HandheldWindow::onFailed);
     rgb565_ = QSettings().value("handheld/rgb565", false).toBool();
     clock_.start();
     wirePanel();
@@ -50,65 +51,67 @@ HandheldWindow::HandheldWindow(Screen screen, QWidget* parent)
 
 HandheldWindow::~HandheldWindow() = default;
 
+RemoteSession* HandheldWindow::session() const {
+    return viewer_->session();
+}
+
+RemoteSession* HandheldWindow::live() const {
+    RemoteSession* s = viewer_->session();
+    return s && s->isReady() ? s : nullptr;
+}
+
 void HandheldWindow::connectTo(const ViewerSettings& settings) {
     settings_ = settings;
-    if (session_) {
-        session_->disconnect(this);
-        session_->deleteLater();
-    }
-    session_ = new RemoteSession(this);
-    wireSession();
     QSettings s;
     s.setValue("handheld/host", QString::fromStdString(settings.host));
     s.setValue("handheld/port", settings.port);
     showMessage(tr("Connecting to %1:%2 ...")
                     .arg(QString::fromStdString(settings.host))
                     .arg(settings.port));
-    session_->start(settings);
+    viewer_->connectTo(settings);
 }
 
-void HandheldWindow::wireSession() {
-    connect(session_, &RemoteSession::ready, this, &HandheldWindow::onReady);
-    connect(session_, &RemoteSession::frameShown, this, &HandheldWindow::onFrame);
-    connect(session_, &RemoteSession::failed, this, &HandheldWindow::onFailed);
-    connect(session_, &RemoteSession::playStopped, this, [this] { panel_->setPlaying(false); });
-    connect(session_, &RemoteSession::serverError, this,
+void HandheldWindow::wireSession(RemoteSession* session) {
+    connect(session, &RemoteSession::frameShown, this, &HandheldWindow::onFrame);
+    connect(session, &RemoteSession::playStopped, this, [this] { panel_->setPlaying(false); });
+    connect(session, &RemoteSession::serverError, this,
             [this](const QString& m) { panel_->setStatus(tr("server: %1").arg(m)); });
 }
 
 void HandheldWindow::wirePanel() {
     connect(panel_, &ControlPanel::playToggled, this, [this](bool play) {
-        if (!session_ || !session_->isReady())
+        RemoteSession* s = live();
+        if (!s)
             return;
-        play ? session_->play(-1, panel_->isForward() ? 1 : -1) : session_->pause();
+        play ? s->play(-1, panel_->isForward() ? 1 : -1) : s->pause();
         panel_->setPlaying(play);
     });
     connect(panel_, &ControlPanel::directionToggled, this, [this](bool forward) {
         panel_->setForward(forward);
-        if (session_ && session_->isReady())
-            session_->setDirection(forward ? 1 : -1);
+        if (RemoteSession* s = live())
+            s->setDirection(forward ? 1 : -1);
     });
     connect(panel_, &ControlPanel::flipClicked, this, [this] {
-        if (session_ && session_->isReady())
-            session_->flip();
+        if (RemoteSession* s = live())
+            s->flip();
     });
     connect(panel_, &ControlPanel::sizeModeChanged, this, [this](ControlPanel::SizeMode m) {
         settings_.sizeMode = static_cast<protocol::FrameSizeMode>(m);
-        if (session_ && session_->isReady())
-            session_->setFrameSize(settings_.sizeMode);
+        if (RemoteSession* s = live())
+            s->setFrameSize(settings_.sizeMode);
     });
     connect(panel_, &ControlPanel::seriesLengthChanged, this, [this](int n) {
         settings_.seriesLength = n;
-        if (session_ && session_->isReady())
-            session_->setSeriesLength(n);
+        if (RemoteSession* s = live())
+            s->setSeriesLength(n);
     });
 }
 
 void HandheldWindow::wireView() {
     connect(view_, &FrameView::smallViewTapped, this, [this](ViewType v) {
         settings_.mainView = v;
-        if (session_ && session_->isReady())
-            session_->setMainView(v);
+        if (RemoteSession* s = live())
+            s->setMainView(v);
     });
     connect(view_, &FrameView::dragStarted, this, [this](QPointF p, bool zoom) {
         dragPoints_ = {p};
@@ -122,10 +125,11 @@ void HandheldWindow::wireView() {
         flushDrag(true);
     });
     connect(view_, &FrameView::wheelZoomed, this, [this](int steps) {
-        if (!session_ || !session_->isReady())
+        RemoteSession* s = live();
+        if (!s)
             return;
         const std::int16_t y = static_cast<std::int16_t>(240 - steps * 40);
-        session_->drag(true, {{240, 240}, {240, y}}, true);
+        s->drag(true, {{240, 240}, {240, y}}, true);
     });
 }
 
@@ -135,7 +139,8 @@ double HandheldWindow::toFullFrame() const {
 }
 
 void HandheldWindow::flushDrag(bool penUp) {
-    if (!session_ || !session_->isReady() || dragPoints_.size() < 2) {
+    RemoteSession* s = live();
+    if (!s || dragPoints_.size() < 2) {
         if (penUp)
             dragPoints_.clear();
         return;
@@ -145,7 +150,7 @@ void HandheldWindow::flushDrag(bool penUp) {
     for (const QPointF& p : dragPoints_)
         pen.push_back({static_cast<std::int16_t>(std::lround(p.x() * k)),
                        static_cast<std::int16_t>(std::lround(p.y() * k))});
-    session_->drag(dragZoom_, pen, penUp);
+    s->drag(dragZoom_, pen, penUp);
     const QPointF last = dragPoints_.back();
     dragPoints_.clear();
     if (!penUp)
@@ -153,15 +158,15 @@ void HandheldWindow::flushDrag(bool penUp) {
 }
 
 void HandheldWindow::onReady() {
-    reconnectTries_ = 0;
     showMessage({});
+    // After a reconnect the settings the server last confirmed are the ones resumed.
+    const SessionResume& resume = viewer_->resume();
+    if (!resume.empty()) {
+        settings_ = resume.helloSettings(settings_);
+        panel_->setForward(resume.direction() > 0);
+    }
     panel_->setSeriesLength(settings_.seriesLength);
     panel_->setSizeMode(static_cast<ControlPanel::SizeMode>(settings_.sizeMode));
-    if (resume_ && resumeCamera_ >= 0)
-        session_->step(resumeCamera_); // resume where we were before the drop
-    else
-        session_->refresh();
-    resume_ = false;
     updateStatus();
 }
 
@@ -174,7 +179,6 @@ void HandheldWindow::onFrame(DecodedFramePtr frame) {
     shownAtMs_.append(clock_.elapsed());
     if (shownAtMs_.size() > 10)
         shownAtMs_.removeFirst();
-    resumeCamera_ = frame->info.cameraIndex;
     const RgbImage& shown = rgb565_ ? quantizeRgb565(frame->image) : frame->image;
     view_->showFrame(toQImage(shown), frame->overlays,
                      FrameLayout(frame->info.size, frame->info.mainView));
@@ -187,13 +191,15 @@ void HandheldWindow::onFailed(ViewerErrorKind kind, const QString& message) {
     const QString text = tr("%1: %2").arg(viewerErrorName(kind), message);
     showMessage(text);
     emit connectionFailed(text);
-    const bool transient = kind == ViewerErrorKind::ServerGone || kind == ViewerErrorKind::Timeout;
-    if (transient && reconnectTries_ < kMaxReconnectTries) {
-        ++reconnectTries_;
-        resume_ = true;
-        showMessage(text + tr("\nReconnecting (try %1) ...").arg(reconnectTries_));
-        reconnectTimer_->start(kReconnectMs);
-    }
+}
+
+void HandheldWindow::onReconnecting(int attempt, int delayMs, const QString& why) {
+    panel_->setPlaying(false);
+    const QString text = why;
+    showMessage(
+        text +
+        tr("\nReconnecting in %1 s (try %2) ...").arg(delayMs / 1000.0, 0, 'f', 1).arg(attempt));
+    emit connectionFailed(text);
 }
 
 void HandheldWindow::showMessage(const QString& message) {
@@ -202,9 +208,9 @@ void HandheldWindow::showMessage(const QString& message) {
 }
 
 void HandheldWindow::updateStatus() {
-    if (!session_)
+    if (!session())
         return;
-    const SessionStats& s = session_->stats();
+    const SessionStats& s = session()->stats();
     const double perFrame =
         s.framesReceived ? double(s.bytesImage + s.bytesVector) / s.framesReceived : 0.0;
     // Frames per second over the last ten frames shown, so the figure follows what is on

@@ -18,12 +18,15 @@ namespace wvc {
 
 class ControlPanel;
 class FrameView;
+class ReconnectingSession;
 class RemoteSession;
 
 /// @brief 480x640 (VGA) or 240x320 (QVGA) viewer window. Taps on a small view make it the
 /// main view; drags on the main view go to the server as pen positions (it generates the
 /// intermediate frames); play/pause, direction, flip, frame size and series length come from
-/// the control panel. After a dropped connection it reconnects and resumes where it was.
+/// the control panel. After a dropped connection it reconnects with backoff and resumes
+/// where it was: camera, direction, flip, main view, frame size, series length and codec
+/// (ReconnectingSession).
 class HandheldWindow : public QWidget {
     Q_OBJECT
 public:
@@ -37,7 +40,10 @@ public:
     bool rgb565() const { return rgb565_; }
     FrameView* frameView() const { return view_; }
     ControlPanel* controlPanel() const { return panel_; }
-    RemoteSession* session() const { return session_; }
+    /// The current session (it is replaced on each reconnect; null before connectTo).
+    RemoteSession* session() const;
+    /// The reconnecting session behind session().
+    ReconnectingSession* connection() const { return viewer_; }
     /// What the window shows as its error or status message (empty when none).
     QString message() const { return message_; }
     /// The frame on screen as drawn (image after RGB565 if on), without overlays.
@@ -51,11 +57,14 @@ protected:
     void contextMenuEvent(QContextMenuEvent* event) override;
 
 private:
-    void wireSession();
+    void wireSession(RemoteSession* session);
     void wirePanel();
     void wireView();
+    /// The session when it is ready for commands, else null.
+    RemoteSession* live() const;
     void onFrame(DecodedFramePtr frame);
     void onFailed(ViewerErrorKind kind, const QString& message);
+    void onReconnecting(int attempt, int delayMs, const QString& why);
     void onReady();
     void flushDrag(bool penUp);
     void showMessage(const QString& message);
@@ -64,17 +73,13 @@ private:
 
     Screen screen_;
     ViewerSettings settings_;
-    RemoteSession* session_ = nullptr;
+    ReconnectingSession* viewer_;
     FrameView* view_;
     ControlPanel* panel_;
     QTimer* dragTimer_;
-    QTimer* reconnectTimer_;
     QVector<QPointF> dragPoints_;
     bool dragZoom_ = false;
     bool rgb565_ = false;
-    bool resume_ = false;
-    int resumeCamera_ = -1;
-    int reconnectTries_ = 0;
     DecodedFramePtr current_;
     QString message_;
     QElapsedTimer clock_;
