@@ -35,19 +35,30 @@ std::optional<LinkProfile> linkProfile(const std::string& name) {
 TokenPacer::TokenPacer(double bytesPerSecond, double burstBytes)
     : rate_(bytesPerSecond), burst_(burstBytes), tokens_(burstBytes) {}
 
-std::size_t TokenPacer::grant(double nowS, std::size_t wanted) {
-    if (startS_ < 0)
+void TokenPacer::advance(double nowS) {
+    if (startS_ < 0) {
         startS_ = lastS_ = nowS;
+        allowed_ = burst_;
+    }
     if (nowS > lastS_) {
         tokens_ = std::min(burst_, tokens_ + rate_ * (nowS - lastS_));
+        allowed_ += rate_ * (nowS - lastS_);
         lastS_ = nowS;
     }
+}
+
+std::size_t TokenPacer::grant(double nowS, std::size_t wanted) {
+    advance(nowS);
     const std::size_t n = std::min<std::size_t>(wanted, static_cast<std::size_t>(tokens_));
     tokens_ -= static_cast<double>(n);
     released_ += n;
-    const double allowed = burst_ + rate_ * (nowS - startS_);
-    maxExcess_ = std::max(maxExcess_, static_cast<double>(released_) - allowed);
+    maxExcess_ = std::max(maxExcess_, static_cast<double>(released_) - allowed_);
     return n;
+}
+
+void TokenPacer::setRate(double nowS, double bytesPerSecond) {
+    advance(nowS);
+    rate_ = bytesPerSecond;
 }
 
 namespace {
@@ -115,6 +126,31 @@ public:
         profile_.jitterS = jitterS;
     }
 
+    void drop(double downS) {
+        downUntilS_ = nowSeconds() + downS;
+        for (auto& c : connections_) {
+            c.client->abort();
+            c.upstream->abort();
+            c.up.pending.clear();
+            c.up.flight.clear();
+            c.down.pending.clear();
+            c.down.flight.clear();
+            std::lock_guard<std::mutex> lock(mutex_);
+            ++stats_.dropped;
+        }
+    }
+
+    void stall(double seconds) { stalledUntilS_ = nowSeconds() + seconds; }
+
+    void setRate(double bytesPerSecond) {
+        const double now = nowSeconds();
+        profile_.bytesPerSecond = bytesPerSecond;
+        for (auto& c : connections_) {
+            c.up.pacer.setRate(now, bytesPerSecond);
+            c.down.pacer.setRate(now, bytesPerSecond);
+        }
+    }
+
     void shutdown() {
         if (timer_)
             timer_->stop();
@@ -130,6 +166,13 @@ public:
 private:
     void accept() {
         while (QTcpSocket* client = server_->nextPendingConnection()) {
+            if (nowSeconds() < downUntilS_) { // the link is down: nothing gets through
+                client->abort();
+                client->deleteLater();
+                std::lock_guard<std::mutex> lock(mutex_);
+                ++stats_.dropped;
+                continue;
+            }
             connections_.emplace_back(profile_.bytesPerSecond, profile_.burstBytes);
             RelayConnection& c = connections_.back();
             c.client = client;
@@ -179,10 +222,12 @@ private:
     }
 
     /// True when the connection is finished and can be removed.
-    bool service(RelayConnection& c, double now) {
-        if (c.upstreamReady) {
+    bool service(RelayConnection& c, double now, bool stalled) {
+        if (c.upstreamReady && !stalled) {
             pump(c.up, now, true);
             pump(c.down, now, c.client->state() == QAbstractSocket::ConnectedState);
+        } else if (c.upstreamReady) {
+            // Stalled: nothing is read, granted or delivered; what was due waits until after.
         } else if (gone(c.upstream) && c.upstream->error() != QAbstractSocket::UnknownSocketError) {
             c.client->abort();
             return true;
@@ -199,8 +244,9 @@ private:
 
     void tick() {
         const double now = nowSeconds();
+        const bool stalled = now < stalledUntilS_;
         for (auto it = connections_.begin(); it != connections_.end();) {
-            const bool finished = service(*it, now);
+            const bool finished = service(*it, now, stalled);
             record(*it);
             if (finished) {
                 it->client->deleteLater();
@@ -241,6 +287,8 @@ private:
     LinkStats stats_;
     std::map<const RelayConnection*, std::pair<std::uint64_t, std::uint64_t>> totals_;
     std::uint64_t retired_[2] = {0, 0};
+    double downUntilS_ = 0;    ///< drop(): new connections are cut until then
+    double stalledUntilS_ = 0; ///< stall(): nothing moves until then
 };
 
 LinkRelay::LinkRelay(LinkProfile profile, std::string targetHost, std::uint16_t targetPort)
@@ -290,6 +338,22 @@ void LinkRelay::stop() {
 void LinkRelay::setDelay(double oneWayDelayS, double jitterS) {
     QMetaObject::invokeMethod(
         context_, [this, oneWayDelayS, jitterS] { core_->setDelay(oneWayDelayS, jitterS); },
+        Qt::BlockingQueuedConnection);
+}
+
+void LinkRelay::drop(double downS) {
+    QMetaObject::invokeMethod(
+        context_, [this, downS] { core_->drop(downS); }, Qt::BlockingQueuedConnection);
+}
+
+void LinkRelay::stall(double seconds) {
+    QMetaObject::invokeMethod(
+        context_, [this, seconds] { core_->stall(seconds); }, Qt::BlockingQueuedConnection);
+}
+
+void LinkRelay::setRate(double bytesPerSecond) {
+    QMetaObject::invokeMethod(
+        context_, [this, bytesPerSecond] { core_->setRate(bytesPerSecond); },
         Qt::BlockingQueuedConnection);
 }
 

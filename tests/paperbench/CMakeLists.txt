@@ -9,6 +9,18 @@ wvc_add_test(NAME test_paper_link LABEL remote
   LIBS wvc_core Qt5::Core Qt5::Network GTest::gtest TIMEOUT 60)
 target_include_directories(test_paper_link PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 
+# The relay's faults (drop, stall, collapse) between the real wvc-server and a viewer.
+if(TARGET wvc-server)
+  wvc_add_test(NAME test_link_faults LABEL remote
+    SOURCES test_link_faults.cxx ${CMAKE_SOURCE_DIR}/bench/PaperBenchLink.cxx
+            ${CMAKE_SOURCE_DIR}/tests/remote/ServerProcess.cxx
+    LIBS wvc_client wvc_core Qt5::Core Qt5::Network GTest::gtest TIMEOUT 180)
+  target_include_directories(test_link_faults PRIVATE ${CMAKE_SOURCE_DIR}/bench
+    ${CMAKE_SOURCE_DIR}/tests/remote)
+  set_tests_properties(test_link_faults PROPERTIES FIXTURES_REQUIRED small_study)
+  add_dependencies(test_link_faults wvc-server)
+endif()
+
 wvc_add_test(NAME test_paper_acceptance LABEL unit
   SOURCES test_paper_acceptance.cxx ${CMAKE_SOURCE_DIR}/bench/PaperBenchAcceptance.cxx
   LIBS wvc_server wvc_client nlohmann_json::nlohmann_json GTest::gtest_main)
