@@ -4,7 +4,8 @@ file(GLOB WVC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cxx)
 add_executable(wvc-bench ${WVC_BENCH_SOURCES})
 target_include_directories(wvc-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Link every library that exists; a bench file uses what it needs.
-foreach(lib wvc_study wvc_phantom wvc_rendering wvc_codecs wvc_protocol wvc_client wvc_server)
+foreach(lib wvc_study wvc_phantom wvc_rendering wvc_codecs wvc_protocol wvc_client wvc_server
+    wvc_cli)
   if(TARGET ${lib})
     target_link_libraries(wvc-bench PRIVATE ${lib})
   endif()

@@ -1,5 +1,5 @@
 /// @file PaperBench.cxx
-/// @brief `wvc-bench paper --study DIR -o OUT [--profile paper|80211b|80211n] [--quick]
+/// @brief `wvc-bench paper --study DIR -o OUT [--profile paper|80211b|80211n|pda] [--quick]
 /// [--frames N]`: the paper's experiments (section 7) side by side in one run, through the
 /// real server, a simulated link and real headless clients; writes results.json, report.md
 /// and PNG plots.
@@ -29,7 +29,7 @@ namespace wvc::bench {
 namespace {
 
 const char* kUsage = "usage: wvc-bench paper --study STUDY_DIR -o OUT_DIR "
-                     "[--profile paper|80211b|80211n] [--quick] [--frames N]";
+                     "[--profile paper|80211b|80211n|pda] [--quick] [--frames N]";
 
 int intArg(const std::string& flag, const std::string& value) {
     try {
@@ -68,7 +68,7 @@ PaperOptions parseOptions(int argc, char** argv) {
     if (o.studyDir.empty() || o.outDir.empty())
         throw InputError(std::string("--study and -o are required\n") + kUsage);
     if (!linkProfile(o.profileName))
-        throw InputError("unknown --profile '" + o.profileName + "' (paper, 80211b, 80211n)");
+        throw InputError("unknown --profile '" + o.profileName + "' (paper, 80211b, 80211n, pda)");
     if (o.quick) {
         if (!framesGiven)
             o.frames = 10;
@@ -161,7 +161,8 @@ int runPaper(int argc, char** argv) {
                           {"bytes_per_s", profile.bytesPerSecond},
                           {"burst_bytes", profile.burstBytes},
                           {"one_way_delay_s", profile.oneWayDelayS},
-                          {"jitter_s", profile.jitterS}};
+                          {"jitter_s", profile.jitterS},
+                          {"device_frame_s", profile.deviceFrameS}};
     results["quick"] = o.quick;
     results["cached_samples"] = o.samples;
     results["machine"] = machine(h);

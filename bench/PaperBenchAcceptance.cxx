@@ -90,14 +90,23 @@ std::string seriesShortfall(const json& results) {
     const json& profile = results["profile"];
     const double linkRttMs = 2000.0 * (profile["one_way_delay_s"].get<double>() +
                                        0.5 * profile["jitter_s"].get<double>());
-    char head[160];
-    std::snprintf(head, sizeof head, "here the link's round trip is about %.1f ms", linkRttMs);
+    const double deviceMs =
+        profile.contains("device_frame_s") ? 1000.0 * profile["device_frame_s"].get<double>() : 0;
+    char head[200];
+    if (deviceMs > 0)
+        std::snprintf(head, sizeof head,
+                      "here the link's round trip is about %.1f ms and the device takes %.0f ms "
+                      "a frame, as the paper's",
+                      linkRttMs, deviceMs);
+    else
+        std::snprintf(head, sizeof head,
+                      "here the link's round trip is about %.1f ms and the client decodes in "
+                      "milliseconds, so a series of 1 already runs near the link/render bound",
+                      linkRttMs);
     s << "Series hide the per-request latency (request round trip, first render, first "
          "transfer). The paper's PDA over 802.11b paid about 285 ms per frame at series 1 "
          "(3.5 fps), of which about 100 ms decode and display; "
-      << head
-      << " and the client decodes in milliseconds, so a series of 1 already runs near the "
-         "link/render bound. In the latency sweep below";
+      << head << ". In the latency sweep below";
     const double rtt = roundTripForSeriesRatio(results, 2.3);
     char buf[160];
     if (rtt >= 0)
@@ -109,9 +118,13 @@ std::string seriesShortfall(const json& results) {
                       rows.back()["round_trip_ms"].get<double>());
     else
         std::snprintf(buf, sizeof buf, " (not run)");
-    s << buf
-      << ": the ratio measures how much latency there is to hide, and this link has "
-         "little.";
+    s << buf;
+    if (deviceMs > 0)
+        s << ": the ratio measures how much latency there is to hide, and how much of each "
+             "frame's time the device spends on its own.";
+    else
+        s << ": the ratio measures how much latency there is to hide, and this link has "
+             "little.";
     return s.str();
 }
 

@@ -115,6 +115,7 @@ ViewerSettings PaperHarness::clientSettings() const {
     s.port = relay_->port();
     s.token = token_;
     s.clientName = "wvc-bench-paper";
+    s.deviceFrameMs = static_cast<int>(relay_->profile().deviceFrameS * 1000 + 0.5);
     return s;
 }
 

@@ -29,6 +29,14 @@ std::optional<LinkProfile> linkProfile(const std::string& name) {
         return LinkProfile{"80211b", 5.0e6 / 8, 8192, 0.0015, 0.0035};
     if (name == "80211n")
         return LinkProfile{"80211n", 100.0e6 / 8, 65536, 0.001, 0.0002};
+    if (name == "pda") {
+        // The paper's PDA: about 285 ms per frame at series 1, of which about 100 ms decode
+        // and display. 285 = round trip + render (1/42.8 s, Table 4) + transfer of a half
+        // frame at 802.11b's rate (about 15 ms for 9 KB) + 100: a round trip of about 146 ms.
+        LinkProfile pda{"pda", 5.0e6 / 8, 8192, 0.071, 0.0035};
+        pda.deviceFrameS = 0.100;
+        return pda;
+    }
     return std::nullopt;
 }
 
@@ -186,6 +194,9 @@ private:
             RelayConnection* cp = &c;
             QObject::connect(c.upstream, &QTcpSocket::connected, server_,
                              [cp] { cp->upstreamReady = true; });
+            // From the client's own loopback address, so that the server's per-address
+            // caps see each simulated handheld as itself.
+            c.upstream->bind(c.client->peerAddress(), 0);
             c.upstream->connectToHost(QString::fromStdString(host_), targetPort_);
             std::lock_guard<std::mutex> lock(mutex_);
             ++stats_.connections;

@@ -23,10 +23,15 @@ struct LinkProfile {
     double burstBytes = 8192;  ///< token bucket depth
     double oneWayDelayS = 0.0; ///< fixed part of the one-way delay
     double jitterS = 0.0;      ///< uniform extra delay in [0, jitterS]
+    /// Time the viewer device spends decoding and showing each frame (ViewerSettings::
+    /// deviceFrameMs), for profiles that model a device as well as a link; 0 for a PC.
+    double deviceFrameS = 0.0;
 };
 
 /// `paper` (1 MB/s, 0.5 ms), `80211b` (5 Mbit/s useful, 1.5-5 ms one way), `80211n`
-/// (100 Mbit/s, 1 ms one way); empty when unknown.
+/// (100 Mbit/s, 1 ms one way), `pda` (the paper's PDA over 802.11b: 5 Mbit/s, 71-74.5 ms one
+/// way, 100 ms per frame on the device; about 285 ms a request at series 1); empty when
+/// unknown.
 std::optional<LinkProfile> linkProfile(const std::string& name);
 
 /// @brief A token bucket with its own accounting: `grant` never releases more than burst plus

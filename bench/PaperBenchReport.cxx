@@ -207,8 +207,12 @@ void writePaperReport(const json& results, const PaperOptions& o) {
       << "Link profile `" << results["profile"]["name"].get<std::string>() << "` ("
       << num(d(results["profile"], "bytes_per_s") / 1e6, 3) << " MB/s, one-way delay "
       << num(d(results["profile"], "one_way_delay_s") * 1000, 1) << " ms + jitter up to "
-      << num(d(results["profile"], "jitter_s") * 1000, 1) << " ms)" << (o.quick ? ", --quick" : "")
-      << ".\n\nExperiments 1-4 replay frames rendered once ("
+      << num(d(results["profile"], "jitter_s") * 1000, 1) << " ms"
+      << (d(results["profile"], "device_frame_s") > 0
+              ? ", the viewer device " + num(d(results["profile"], "device_frame_s") * 1000, 0) +
+                    " ms per frame to decode and show"
+              : std::string())
+      << ")" << (o.quick ? ", --quick" : "") << ".\n\nExperiments 1-4 replay frames rendered once ("
       << results["cached_samples"].get<int>()
       << " positions along the centerline per size and main view; each state is served the "
          "frame of its nearest position) through the real server, link and client; the server "

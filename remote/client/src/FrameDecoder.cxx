@@ -9,6 +9,7 @@
 #include <QPointer>
 
 #include <chrono>
+#include <thread>
 
 namespace wvc {
 
@@ -59,10 +60,14 @@ FrameDecoder::~FrameDecoder() {
 void FrameDecoder::submit(std::shared_ptr<protocol::Frame> frame, Callback done) {
     QPointer<QObject> receiver(receiver_);
     FrameDecodeWorker* worker = worker_;
+    const int deviceMs = deviceFrameMs_;
     QMetaObject::invokeMethod(
         worker_,
-        [worker, receiver, frame = std::move(frame), done = std::move(done)]() {
+        [worker, receiver, deviceMs, frame = std::move(frame), done = std::move(done)]() {
+            const auto start = std::chrono::steady_clock::now();
             auto decoded = std::make_shared<const DecodedFrame>(worker->decode(*frame));
+            if (deviceMs > 0) // a slower device: the frame is done when its time is up
+                std::this_thread::sleep_until(start + std::chrono::milliseconds(deviceMs));
             if (receiver)
                 QMetaObject::invokeMethod(
                     receiver.data(), [done, decoded]() { done(decoded); }, Qt::QueuedConnection);

@@ -36,6 +36,7 @@ void RemoteSession::start(const ViewerSettings& settings) {
     settings_ = settings;
     seriesLength_ = std::clamp<int>(settings.seriesLength, 1, kMaxSeriesLength);
     display_->setIntervalMs(settings.displayIntervalMs);
+    decoder_->setDeviceFrameMs(settings.deviceFrameMs);
     connection_->open(settings);
 }
 

@@ -5,6 +5,7 @@
 #include "wvc/core/Error.h"
 #include "wvc/protocol/MessageEncoder.h"
 
+#include <QHostAddress>
 #include <QSslSocket>
 #include <QTcpSocket>
 
@@ -69,6 +70,14 @@ QTcpSocket* ViewerConnection::makeSocket() {
         socket = new QTcpSocket(this);
     }
     socket->setSocketOption(QAbstractSocket::LowDelayOption, 1);
+    if (!settings_.localAddress.empty() &&
+        !socket->bind(QHostAddress(QString::fromStdString(settings_.localAddress)), 0)) {
+        const QString why = socket->errorString();
+        delete socket;
+        fail(ViewerErrorKind::ServerGone,
+             "cannot connect from " + QString::fromStdString(settings_.localAddress) + ": " + why);
+        return nullptr;
+    }
     return socket;
 }
 

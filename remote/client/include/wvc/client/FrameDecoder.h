@@ -28,11 +28,15 @@ public:
     FrameDecoder& operator=(const FrameDecoder&) = delete;
 
     void submit(std::shared_ptr<protocol::Frame> frame, Callback done);
+    /// Each frame takes at least `ms` on the decode thread from now on (ViewerSettings::
+    /// deviceFrameMs); its decodeMs stays the real decoding time.
+    void setDeviceFrameMs(int ms) { deviceFrameMs_ = ms; }
     /// Decodes on the calling thread (tests, tools).
     static DecodedFrame decodeNow(const protocol::Frame& frame);
 
 private:
     QObject* receiver_;
+    int deviceFrameMs_ = 0;
     QThread thread_;
     FrameDecodeWorker* worker_;
 };

@@ -32,6 +32,9 @@ struct ViewerSettings {
     ViewType mainView = ViewType::Endoscopic;
     int seriesLength = protocol::kDefaultSeriesLength; ///< 1..kMaxSeriesLength
     std::string clientName = "wvc-client";
+    /// The local address to connect from (both channels); empty: the system's choice. The
+    /// load benchmark gives each simulated handheld an address of its own (127.0.0.x).
+    std::string localAddress;
     ViewerTlsSettings tls;
     int connectTimeoutMs = 10000; ///< TCP + TLS + handshake of both channels
     /// Longest silence from the server while a command is outstanding (renders are slow
@@ -40,6 +43,10 @@ struct ViewerSettings {
     int keepAliveMs = 15000;
     /// Minimum time between two displayed frames (0: show each as soon as it is decoded).
     int displayIntervalMs = 0;
+    /// Time a slower device would spend decoding and showing each frame, simulated on the
+    /// decode thread (frames queue behind it as on that device); 0 for none. Benchmarks only:
+    /// `wvc-bench paper --profile pda` models the paper's PDA with it.
+    int deviceFrameMs = 0;
     /// Ask for the next series as soon as the first frame of the current one has arrived
     /// (pipelined: the server renders the next one right after), instead of after it has been
     /// shown (the paper's client).
