@@ -8,6 +8,7 @@ packages=(
   libturbojpeg0-dev libjpeg-turbo-progs zlib1g-dev libpng-dev libglm-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
+  haproxy
   clang clang-format libclang-rt-14-dev
   imagemagick python3 python3-pil
 )

@@ -37,6 +37,14 @@ if(TARGET wvc-server)
   set_tests_properties(test_server_under_attack PROPERTIES FIXTURES_REQUIRED small_study)
   add_dependencies(test_server_under_attack wvc-server)
 endif()
+if(TARGET wvc-server)
+  # Scale-out: two real servers behind a real HAProxy with docs/haproxy.cfg.
+  wvc_add_test(NAME test_haproxy_scaleout LABEL remote
+    SOURCES test_haproxy_scaleout.cxx ServerProcess.cxx
+    LIBS wvc_client Qt5::Network GTest::gtest TIMEOUT 240)
+  set_tests_properties(test_haproxy_scaleout PROPERTIES FIXTURES_REQUIRED small_study)
+  add_dependencies(test_haproxy_scaleout wvc-server)
+endif()
 if(TARGET wvc-server AND TARGET wvc-client)
   # SIGTERM/SIGINT (graceful) and SIGKILL (the headless client's one line).
   wvc_add_test(NAME test_server_shutdown LABEL remote

@@ -71,7 +71,9 @@ Connection::Connection(QTcpSocket* socket, const ServerLimits& limits, Connectio
     connect(socket_, &QTcpSocket::bytesWritten, this,
             [this](qint64 bytes) { onBytesWritten(bytes); });
     connect(socket_, &QTcpSocket::disconnected, this, [this] {
-        close("peer closed the connection");
+        // One that goes before sending a byte (a load balancer's health check, a port scan)
+        // is not worth a log line; the caps count it all the same.
+        close("peer closed the connection", role_ != Role::Pending || bytesReceived_ > 0);
         deleteLater();
     });
     handshakeTimer_.start(limits_.handshakeTimeoutMs);
@@ -198,6 +200,7 @@ void Connection::readAvailable() {
         if (n <= 0)
             break;
         idleTimer_.start(limits_.idleTimeoutMs);
+        bytesReceived_ += n;
         protocol::ParseResult result =
             parser_.feed(reinterpret_cast<const std::uint8_t*>(chunk), static_cast<size_t>(n));
         for (protocol::Message& message : result.messages) {

@@ -90,6 +90,7 @@ private:
     std::string peer_;
     std::string peerAddress_;
     ConnectionAdmission::Ticket ticket_;
+    std::int64_t bytesReceived_ = 0;     ///< all bytes read from the peer
     std::int64_t bytesQueued_ = 0;       ///< all bytes handed to the socket
     std::int64_t bytesTaken_ = 0;        ///< of them, taken by the kernel
     std::deque<std::int64_t> frameEnds_; ///< bytesQueued_ at the end of each unsent frame
