@@ -16,9 +16,24 @@ option(WVC_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
 
+# Sanitizer builds (scripts/test.sh --sanitize address|thread) go to build folders of their
+# own: "address" is ASan + UBSan (any UB aborts), "thread" is TSan.
+set(WVC_SANITIZE "" CACHE STRING "address (ASan+UBSan), thread (TSan) or empty")
+if(WVC_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(WVC_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(WVC_SANITIZE)
+  message(FATAL_ERROR "WVC_SANITIZE must be address, thread or empty, not ${WVC_SANITIZE}")
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WvcDependencies)
 include(WvcTesting)
+include(WvcFuzzing)
 
 # Libraries, lowest first. Who may use whom: docs/ARCHITECTURE.md.
 add_subdirectory(core)

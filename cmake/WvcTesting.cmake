@@ -13,6 +13,26 @@ function(wvc_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  set_property(GLOBAL APPEND PROPERTY WVC_TESTS_${T_LABEL} ${T_NAME})
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "WVC_SHARED_DATA=${WVC_SHARED_DATA};WVC_SOURCE_DIR=${CMAKE_SOURCE_DIR};WVC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;WVC_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp")
+endfunction()
+
+# wvc_add_label_targets(): one target per label, tests-LABEL, building every test of that
+# label and the programs the tests and their fixtures run (so that a sanitizer build makes
+# only what the labels it runs need). Called once, after every test is added.
+function(wvc_add_label_targets)
+  foreach(label unit remote render app)
+    get_property(tests GLOBAL PROPERTY WVC_TESTS_${label})
+    add_custom_target(tests-${label})
+    if(tests)
+      add_dependencies(tests-${label} ${tests})
+    endif()
+    # The small_study fixture (tests/render) runs wvc-phantom and wvc-prepare.
+    foreach(program wvc-phantom wvc-prepare)
+      if(TARGET ${program})
+        add_dependencies(tests-${label} ${program})
+      endif()
+    endforeach()
+  endforeach()
 endfunction()

@@ -59,7 +59,16 @@ VolumeFileHeader::VolumeFileHeader(const std::string& path, bool metaImage)
     : path_(path), metaImage_(metaImage) {
     std::ifstream in(path, std::ios::binary);
     std::string line, key, value;
+    bool first = true;
     while (in.tellg() >= 0 && in.tellg() < kMaxHeaderBytes && std::getline(in, line)) {
+        if (first) {
+            magic_ = line.substr(0, 64);
+            if (!magic_.empty() && magic_.back() == '\r')
+                magic_.pop_back();
+            first = false;
+            if (!metaImage)
+                continue;
+        }
         if (!metaImage && lowerTrimmed(line).empty()) { // NRRD: a blank line ends the header
             if (dataFile_.empty()) {
                 dataFile_ = path;
@@ -79,6 +88,9 @@ VolumeFileHeader::VolumeFileHeader(const std::string& path, bool metaImage)
 void VolumeFileHeader::parseField(const std::string& key, const std::string& value,
                                   std::streamoff next) {
     const std::string lower = lowerTrimmed(value);
+    fields_.insert(key);
+    if (key == "encoding")
+        encoding_ = lower;
     if ((key == "compresseddata" && lower == "true") || (key == "encoding" && lower != "raw") ||
         key == "line skip" || key == "byte skip" || (key == "headersize" && lower != "0"))
         checkable_ = false;
@@ -88,6 +100,7 @@ void VolumeFileHeader::parseField(const std::string& key, const std::string& val
             dataOffset_ = next;
         } else if (lower.find("list") != std::string::npos || value.find('%') != value.npos) {
             checkable_ = false;
+            dataFileList_ = true;
         } else {
             dataFile_ = (std::filesystem::path(path_).parent_path() / value).string();
             dataOffset_ = 0;
@@ -127,6 +140,25 @@ void VolumeFileHeader::finishGeometry() {
     }
     originLps_[0] *= flip;
     originLps_[1] *= flip;
+}
+
+void VolumeFileHeader::checkNrrdStructure(const std::string& name) const {
+    const bool magic = magic_.size() == 8 && magic_.compare(0, 7, "NRRD000") == 0 &&
+                       magic_[7] >= '1' && magic_[7] <= '5';
+    if (!magic)
+        throw InputError(name + " is not a NRRD file (its first line is not NRRD0001 to NRRD0005)");
+    for (const char* field : {"type", "dimension", "sizes", "encoding"})
+        if (!fields_.count(field))
+            throw InputError(name + " has no \"" + field + "\" field in its header");
+    static const std::set<std::string> encodings{"raw", "ascii", "text", "txt", "gzip", "gz"};
+    if (!encodings.count(encoding_))
+        throw InputError(name + " has an encoding wvc cannot read (\"" + encoding_.substr(0, 32) +
+                         "\"; raw, ascii or gzip)");
+    std::error_code error;
+    if (!dataFileList_ &&
+        (dataFile_.empty() || !std::filesystem::is_regular_file(dataFile_, error)))
+        throw InputError(name + " has no voxel data (no blank line after its header, or no "
+                                "data file)");
 }
 
 void VolumeFileHeader::checkDataComplete(const std::array<int, 3>& dims, int bytesPerVoxel,

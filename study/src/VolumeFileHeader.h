@@ -4,6 +4,7 @@
 /// voxel data is complete, and the axis directions.
 
 #include <array>
+#include <set>
 #include <string>
 
 namespace wvc {
@@ -16,6 +17,11 @@ namespace wvc {
 class VolumeFileHeader {
 public:
     VolumeFileHeader(const std::string& path, bool metaImage);
+
+    /// NRRD: throws InputError unless the header is one VTK's reader handles safely: the
+    /// magic line NRRD0001 to NRRD0005, the fields type, dimension, sizes and encoding (raw or
+    /// ascii), and voxel data that exists. (VTK 9.1 reads from a null stream otherwise.)
+    void checkNrrdStructure(const std::string& name) const;
 
     /// Throws InputError when uncompressed voxel data holds fewer bytes than `dims` voxels of
     /// `bytesPerVoxel` need. Compressed data, skipped headers and file lists are not checked.
@@ -35,7 +41,11 @@ private:
     std::string path_;
     bool metaImage_;
     bool checkable_ = true;
+    std::string magic_;            ///< the first line
+    std::set<std::string> fields_; ///< keys seen
+    std::string encoding_;         ///< NRRD encoding, lower case
     std::string dataFile_;
+    bool dataFileList_ = false; ///< the voxels are in several files (LIST, a pattern)
     std::streamoff dataOffset_ = -1;
     bool rasSpace_ = false;
     bool hasAxes_ = false;
