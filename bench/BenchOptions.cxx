@@ -20,7 +20,15 @@ const char* const kDistanceUsage = "usage: wvc-bench distance [--size full|mediu
 const char* const kEndoscopicUsage = "usage: wvc-bench endoscopic --study DIR [--frames N] "
                                      "[--cpu-frames M] [--save DIR] [--wvc-only]";
 const char* const kPaperUsage = "usage: wvc-bench paper --study STUDY_DIR -o OUT_DIR "
-                                "[--profile paper|80211b|80211n] [--quick] [--frames N]";
+                                "[--profile paper|80211b|80211n|pda] [--quick] [--frames N]";
+const char* const kLoadUsage =
+    "usage: wvc-bench load --study STUDY_DIR --clients N --seconds S [--profile P]\n"
+    "                      [--pipelined] [-o RESULTS.json]\n"
+    "N viewer sessions (JPEG, half frames, series of 5), each from its own address\n"
+    "127.0.0.(10+i), play against the real wvc-server for S seconds after a warm-up;\n"
+    "--profile (paper, 80211b, 80211n, pda) puts each behind its own simulated link.\n"
+    "--pipelined asks for the next series when the first frame of the current one\n"
+    "arrives, instead of once it has been shown (the paper's client).";
 const char* const kPrepareUsage =
     "usage: wvc-bench prepare [--size full|medium|small] [--threads N] [--no-vtk]";
 
@@ -194,9 +202,46 @@ PaperOptions parsePaperOptions(const std::vector<std::string>& args) {
     if (o.studyDir.empty() || o.outDir.empty())
         throw InputError(std::string("--study and -o are required\n") + kPaperUsage);
     if (!linkProfile(o.profileName))
-        throw InputError("unknown --profile '" + o.profileName + "' (paper, 80211b, 80211n)");
+        throw InputError("unknown --profile '" + o.profileName + "' (paper, 80211b, 80211n, pda)");
     if (o.quick)
         applyQuick(o, framesGiven);
+    return o;
+}
+
+const char* loadBenchUsage() {
+    return kLoadUsage;
+}
+
+LoadBenchOptions parseLoadBenchOptions(const std::vector<std::string>& args) {
+    LoadBenchOptions o;
+    std::string clients, seconds;
+    CLI::App app("wvc-bench load");
+    cli::configure(app);
+    app.add_option("--study", o.studyDir);
+    app.add_option("--clients", clients);
+    app.add_option("--seconds", seconds);
+    app.add_option("--profile", o.profile);
+    app.add_flag("--pipelined", o.pipelined);
+    app.add_option("-o,--output", o.output);
+    cli::Wording w;
+    w.usage = kLoadUsage;
+    w.unknownOption = "unknown option '%s' (see --help)";
+    w.extraArgument = "unexpected argument '%s' (see --help)";
+    if (!cli::parse(app, args, w)) {
+        o.help = true;
+        return o;
+    }
+    if (o.studyDir.empty() || clients.empty() || seconds.empty())
+        throw InputError("--study, --clients and --seconds are required (see --help)");
+    o.clients = positiveArg("--clients", clients);
+    if (o.clients > 200)
+        throw InputError("--clients is at most 200 (127.0.0.10 to 127.0.0.209), not " + clients);
+    char* end = nullptr;
+    o.seconds = std::strtod(seconds.c_str(), &end);
+    if (*end != '\0' || !(o.seconds > 0))
+        throw InputError("--seconds needs a positive number, got '" + seconds + "'");
+    if (!o.profile.empty() && !linkProfile(o.profile))
+        throw InputError("unknown --profile '" + o.profile + "' (paper, 80211b, 80211n, pda)");
     return o;
 }
 

@@ -55,6 +55,21 @@ struct EndoscopicBenchOptions {
 };
 EndoscopicBenchOptions parseEndoscopicBenchOptions(const std::vector<std::string>& args);
 
+/// @brief `wvc-bench load`.
+struct LoadBenchOptions {
+    std::string studyDir;
+    int clients = 1;     ///< 1..200
+    double seconds = 10; ///< the measured window, after the warm-up
+    std::string profile; ///< empty: straight to the server over loopback
+    bool pipelined = false;
+    std::string output; ///< -o FILE.json
+    double warmupS = 3;
+    bool help = false;
+};
+/// The usage of `wvc-bench load`.
+const char* loadBenchUsage();
+LoadBenchOptions parseLoadBenchOptions(const std::vector<std::string>& args);
+
 /// @brief `wvc-bench prepare`.
 struct PrepareBenchOptions {
     PhantomSize size = PhantomSize::Full;

@@ -5,12 +5,12 @@
 /// per-client minimum and maximum (fairness), the command-to-first-frame latency (p50, p99)
 /// and the server's resident memory over time.
 
+#include "BenchOptions.h"
 #include "BenchRegistry.h"
 #include "LoadBenchClients.h"
 #include "LoadBenchServer.h"
 #include "PaperBenchLink.h"
 
-#include "wvc/cli/CommandLine.h"
 #include "wvc/core/AtomicFile.h"
 #include "wvc/core/Error.h"
 
@@ -25,51 +25,10 @@
 #include <functional>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <unistd.h>
 
 namespace wvc::bench {
 namespace {
-
-const char* kUsage =
-    "usage: wvc-bench load --study STUDY_DIR --clients N --seconds S [--profile P]\n"
-    "                      [--pipelined] [-o RESULTS.json]\n"
-    "N viewer sessions (JPEG, half frames, series of 5), each from its own address\n"
-    "127.0.0.(10+i), play against the real wvc-server for S seconds after a warm-up;\n"
-    "--profile (paper, 80211b, 80211n, pda) puts each behind its own simulated link.\n"
-    "--pipelined asks for the next series when the first frame of the current one\n"
-    "arrives, instead of once it has been shown (the paper's client).";
-
-/// @brief The options of one run.
-struct LoadOptions {
-    std::string studyDir;
-    int clients = 1;
-    double seconds = 10;
-    std::string profile; ///< empty: straight to the server over loopback
-    bool pipelined = false;
-    std::string output;
-    double warmupS = 3;
-};
-
-std::optional<LoadOptions> parseOptions(int argc, char** argv) {
-    LoadOptions o;
-    CLI::App app("wvc-bench load");
-    cli::configure(app);
-    app.add_option("--study", o.studyDir)->required();
-    app.add_option("--clients", o.clients)->required()->check(CLI::Range(1, 200));
-    app.add_option("--seconds", o.seconds)->required()->check(CLI::PositiveNumber);
-    app.add_option("--profile", o.profile);
-    app.add_flag("--pipelined", o.pipelined);
-    app.add_option("-o,--output", o.output);
-    cli::Wording wording;
-    wording.usage = kUsage;
-    wording.unknownOption = "unknown option '%s' (see --help)";
-    if (!cli::parse(app, std::vector<std::string>(argv + 1, argv + argc), wording))
-        return std::nullopt;
-    if (!o.profile.empty() && !linkProfile(o.profile))
-        throw InputError("unknown --profile '" + o.profile + "' (paper, 80211b, 80211n, pda)");
-    return o;
-}
 
 double nowS() {
     static QElapsedTimer clock = [] {
@@ -110,7 +69,7 @@ struct LoadRun {
     int serverExit = -1;
 };
 
-LoadRun measure(const LoadOptions& o, const std::string& scratch) {
+LoadRun measure(const LoadBenchOptions& o, const std::string& scratch) {
     LoadRun run;
     LoadBenchServer server(o.studyDir, scratch);
     std::unique_ptr<LinkRelay> relay;
@@ -144,7 +103,7 @@ LoadRun measure(const LoadOptions& o, const std::string& scratch) {
     return run;
 }
 
-nlohmann::json report(const LoadOptions& o, const LoadRun& run) {
+nlohmann::json report(const LoadBenchOptions& o, const LoadRun& run) {
     double total = 0, low = 1e300, high = 0;
     std::vector<double> waits;
     int failures = 0, serverErrors = 0;
@@ -219,24 +178,26 @@ void print(const nlohmann::json& j) {
 }
 
 int runLoad(int argc, char** argv) {
-    const std::optional<LoadOptions> o = parseOptions(argc, argv);
-    if (!o)
+    const LoadBenchOptions options =
+        parseLoadBenchOptions(std::vector<std::string>(argv + 1, argv + argc));
+    if (options.help)
         return 0;
+
     int qargc = 1;
     char* qargv[] = {argv[0], nullptr};
     QCoreApplication app(qargc, qargv);
     const std::string scratch =
         (std::filesystem::temp_directory_path() / ("wvc-bench-load-" + std::to_string(::getpid())))
             .string();
-    LoadRun run = measure(*o, scratch);
+    LoadRun run = measure(options, scratch);
     std::filesystem::remove_all(scratch);
-    const nlohmann::json j = report(*o, run);
+    const nlohmann::json j = report(options, run);
     print(j);
     for (const LoadClientResult& c : run.clients)
         if (!c.failure.empty())
             std::cerr << "wvc-bench load: client " << c.address << ": " << c.failure << "\n";
-    if (!o->output.empty())
-        writeFileAtomically(o->output, j.dump(2) + "\n");
+    if (!options.output.empty())
+        writeFileAtomically(options.output, j.dump(2) + "\n");
     const bool clean =
         j["client_failures"] == 0 && j["server_error_reports"] == 0 && j["server_exit_code"] == 0;
     return clean ? 0 : 1;

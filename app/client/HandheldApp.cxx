@@ -24,6 +24,7 @@ struct HandheldArguments {
     std::string token, codec, quality;
     bool codecGiven = false, qualityGiven = false;
     bool qvga = false, rgb565 = false;
+    ViewerTlsSettings tls; ///< --tls, --tls-ca, --tls-pin (as the headless client's)
 };
 
 HandheldArguments parseHandheldArguments(int argc, char** argv) {
@@ -35,6 +36,9 @@ HandheldArguments parseHandheldArguments(int argc, char** argv) {
     app.add_option("--codec", a.codec);
     app.add_option("--quality", a.quality);
     app.add_flag("--rgb565", a.rgb565);
+    app.add_flag("--tls", a.tls.enabled);
+    app.add_option("--tls-ca", a.tls.caFile);
+    app.add_option("--tls-pin", a.tls.pinnedSha256);
     app.add_option("server", a.servers);
     cli::Wording wording;
     wording.usage = headlessUsage();
@@ -44,6 +48,8 @@ HandheldArguments parseHandheldArguments(int argc, char** argv) {
     cli::parse(app, argc, argv, wording); // main answered --help
     a.codecGiven = app.count("--codec") > 0;
     a.qualityGiven = app.count("--quality") > 0;
+    if (!a.tls.caFile.empty() || !a.tls.pinnedSha256.empty())
+        a.tls.enabled = true;
     return a;
 }
 
@@ -69,6 +75,7 @@ ViewerSettings settingsFrom(const HandheldArguments& a, const QString& hostPort,
     if (a.qualityGiven)
         s.quality = std::clamp(QString::fromStdString(a.quality).toInt(), 1, 100);
     s.displayIntervalMs = 40; // a steady pace: at most 25 frames a second on screen
+    s.tls = a.tls;
     return s;
 }
 } // namespace
@@ -88,7 +95,12 @@ std::string handheldUsageAll(const std::string& program) {
            "  --codec <C>                          image codec\n"
            "  --quality <Q>                        JPEG quality 1-100\n"
            "  --rgb565                             show frames in 16-bit colour like the\n"
-           "                                       paper's PDA\n" +
+           "                                       paper's PDA\n"
+           "  --tls                                TLS on both channels (the server's\n"
+           "                                       certificate verified by the system's CAs)\n"
+           "  --tls-ca <CA.pem>                    TLS, trusting these CA certificates too\n"
+           "  --tls-pin <SHA256>                   TLS, accepting only the certificate with\n"
+           "                                       this SHA-256 fingerprint\n" +
            cli::qtOptionsHelp() +
            "\n"
            "\n"

@@ -6,7 +6,8 @@
 
 namespace wvc {
 
-/// `wvc-client [ADDR:PORT] [--token T] [--qvga] [--codec C] [--quality Q] [--rgb565]`:
+/// `wvc-client [ADDR:PORT] [--token T] [--qvga] [--codec C] [--quality Q] [--rgb565]
+/// [--tls] [--tls-ca CA.pem] [--tls-pin SHA256]`:
 /// opens the handheld window (a connection dialog first when no address is given).
 int runHandheldApp(int argc, char** argv);
 

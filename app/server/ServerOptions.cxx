@@ -12,12 +12,16 @@ const char* ServerOptions::usage() {
     return "usage: wvc-server STUDY_DIR [--listen ADDR] [--port P] [--token T]\n"
            "                  [--tls-cert CERT.pem --tls-key KEY.pem]\n"
            "                  [--viewer-codec CODEC] [--viewer-size full|half|auto]\n"
+           "                  [--max-connections N] [--max-connections-per-address N]\n"
            "Serves a prepared study to wvc clients. Listens on 127.0.0.1 unless --listen\n"
            "names an address; --port 0 (default) picks a free port. Prints one line\n"
            "'listening on ADDR:PORT token T' when ready; stops on SIGINT/SIGTERM.\n"
            "--viewer-codec (raw zlib png jpeg fs fs-png ccc ccc-zlib) and --viewer-size give\n"
            "every viewer that codec and frame size when it connects, whatever it asked for;\n"
-           "by default each viewer's own choice holds. Viewers may change both later.";
+           "by default each viewer's own choice holds. Viewers may change both later.\n"
+           "--max-connections (default 256) and --max-connections-per-address (default 32,\n"
+           "two per viewer) cap the open connections; 0 is no cap. Behind a load balancer\n"
+           "every connection comes from its address: raise the second cap there.";
 }
 
 namespace {
@@ -37,6 +41,14 @@ std::uint8_t parseViewerCodec(const std::string& text) {
                      text + "'");
 }
 
+int parseCap(const std::string& option, const std::string& text) {
+    char* end = nullptr;
+    const long value = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || value < 0 || value > 1000000)
+        throw InputError(option + " needs a number from 0 (no cap) to 1000000, not '" + text + "'");
+    return static_cast<int>(value);
+}
+
 std::uint8_t parseViewerSize(const std::string& text) {
     if (const auto mode = protocol::parseFrameSizeMode(text))
         return static_cast<std::uint8_t>(*mode);
@@ -47,7 +59,7 @@ std::uint8_t parseViewerSize(const std::string& text) {
 
 ServerOptions ServerOptions::parse(const std::vector<std::string>& args) {
     ServerOptions o;
-    std::string port, viewerCodec, viewerSize;
+    std::string port, viewerCodec, viewerSize, maxConnections, maxPerAddress;
     CLI::App app("wvc-server");
     cli::configure(app);
     app.add_option("--listen", o.listen);
@@ -57,6 +69,8 @@ ServerOptions ServerOptions::parse(const std::vector<std::string>& args) {
     app.add_option("--tls-key", o.tlsKey);
     app.add_option("--viewer-codec", viewerCodec);
     app.add_option("--viewer-size", viewerSize);
+    app.add_option("--max-connections", maxConnections);
+    app.add_option("--max-connections-per-address", maxPerAddress);
     app.add_option("study", o.studyDir);
     cli::Wording wording;
     wording.usage = usage();
@@ -72,6 +86,10 @@ ServerOptions ServerOptions::parse(const std::vector<std::string>& args) {
         o.viewerCodec = parseViewerCodec(viewerCodec);
     if (app.count("--viewer-size"))
         o.viewerSize = parseViewerSize(viewerSize);
+    if (app.count("--max-connections"))
+        o.maxConnections = parseCap("--max-connections", maxConnections);
+    if (app.count("--max-connections-per-address"))
+        o.maxConnectionsPerAddress = parseCap("--max-connections-per-address", maxPerAddress);
     if (o.studyDir.empty())
         throw InputError("no study folder given (see --help)");
     if (o.tlsCert.empty() != o.tlsKey.empty())

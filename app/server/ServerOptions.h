@@ -17,9 +17,11 @@ struct ServerOptions {
     std::string token; ///< empty: random per start
     std::string tlsCert;
     std::string tlsKey;
-    std::optional<std::uint8_t> viewerCodec; ///< codec wire value every new viewer gets
-    std::optional<std::uint8_t> viewerSize;  ///< frame size mode every new viewer gets
-    bool help = false;                       ///< -h/--help: parse() printed the usage
+    std::optional<std::uint8_t> viewerCodec;     ///< codec wire value every new viewer gets
+    std::optional<std::uint8_t> viewerSize;      ///< frame size mode every new viewer gets
+    std::optional<int> maxConnections;           ///< open connections in all (0: no cap)
+    std::optional<int> maxConnectionsPerAddress; ///< open connections from one address (0: none)
+    bool help = false;                           ///< -h/--help: parse() printed the usage
 
     static ServerOptions parse(const std::vector<std::string>& args);
     static const char* usage();

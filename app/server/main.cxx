@@ -67,6 +67,10 @@ wvc::ServerConfig configFor(const wvc::ServerOptions& o, const wvc::Study& study
     config.tlsKeyPath = o.tlsKey;
     config.viewerDefaults.codec = o.viewerCodec;
     config.viewerDefaults.sizeMode = o.viewerSize;
+    if (o.maxConnections)
+        config.limits.admission.maxConnections = *o.maxConnections;
+    if (o.maxConnectionsPerAddress)
+        config.limits.admission.maxConnectionsPerAddress = *o.maxConnectionsPerAddress;
     config.study.name = std::filesystem::path(o.studyDir).filename().string();
     if (config.study.name.empty())
         config.study.name = std::filesystem::path(o.studyDir).parent_path().filename().string();

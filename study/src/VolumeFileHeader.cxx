@@ -76,6 +76,8 @@ VolumeFileHeader::VolumeFileHeader(const std::string& path, bool metaImage)
             }
             break;
         }
+        if (metaImage)
+            checkMetaImageLine(line);
         if (!splitField(line, metaImage, &key, &value))
             continue;
         parseField(key, value, in.tellg());
@@ -83,6 +85,39 @@ VolumeFileHeader::VolumeFileHeader(const std::string& path, bool metaImage)
             break; // the last field of a MetaImage header
     }
     finishGeometry();
+}
+
+void VolumeFileHeader::checkMetaImageLine(const std::string& line) {
+    if (!badLine_.empty())
+        return;
+    if (line.size() > 255 || line.find('\0') != std::string::npos) {
+        badLine_ = "a header line longer than 255 bytes or with a NUL byte";
+        return;
+    }
+    const auto equals = line.find('=');
+    const std::string key = lowerTrimmed(line.substr(0, equals));
+    if (equals == std::string::npos) {
+        if (!key.empty())
+            badLine_ = "a header line that is not \"Key = value\"";
+        return;
+    }
+    const bool name = !key.empty() && key.size() <= 64 && std::isalpha((unsigned char)key[0]) &&
+                      std::all_of(key.begin(), key.end(),
+                                  [](unsigned char ch) { return std::isalnum(ch) || ch == '_'; });
+    if (!name)
+        badLine_ = "a header field whose name is not letters, digits and underscores";
+}
+
+void VolumeFileHeader::checkMetaImageStructure(const std::string& name) const {
+    if (!badLine_.empty())
+        throw InputError(name + " is not a MetaImage file (" + badLine_ + ")");
+    const std::pair<const char*, const char*> required[] = {{"ndims", "NDims"},
+                                                            {"dimsize", "DimSize"},
+                                                            {"elementtype", "ElementType"},
+                                                            {"elementdatafile", "ElementDataFile"}};
+    for (const auto& [key, shown] : required)
+        if (!fields_.count(key))
+            throw InputError(name + " has no " + shown + " field in its header");
 }
 
 void VolumeFileHeader::parseField(const std::string& key, const std::string& value,

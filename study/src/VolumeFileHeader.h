@@ -22,6 +22,11 @@ public:
     /// magic line NRRD0001 to NRRD0005, the fields type, dimension, sizes and encoding (raw or
     /// ascii), and voxel data that exists. (VTK 9.1 reads from a null stream otherwise.)
     void checkNrrdStructure(const std::string& name) const;
+    /// MetaImage: throws InputError unless every header line is "Key = value" with a key of
+    /// letters, digits and underscores, no line is longer than 255 bytes or holds a NUL, and
+    /// NDims, DimSize, ElementType and ElementDataFile are there. (VTK 9.1's MetaIO copies
+    /// field names into fixed buffers without checking their length.)
+    void checkMetaImageStructure(const std::string& name) const;
 
     /// Throws InputError when uncompressed voxel data holds fewer bytes than `dims` voxels of
     /// `bytesPerVoxel` need. Compressed data, skipped headers and file lists are not checked.
@@ -36,6 +41,7 @@ public:
 
 private:
     void parseField(const std::string& key, const std::string& value, std::streamoff next);
+    void checkMetaImageLine(const std::string& line);
     void finishGeometry();
 
     std::string path_;
@@ -44,6 +50,7 @@ private:
     std::string magic_;            ///< the first line
     std::set<std::string> fields_; ///< keys seen
     std::string encoding_;         ///< NRRD encoding, lower case
+    std::string badLine_;          ///< MetaImage: why the first malformed line is
     std::string dataFile_;
     bool dataFileList_ = false; ///< the voxels are in several files (LIST, a pattern)
     std::streamoff dataOffset_ = -1;

@@ -182,8 +182,10 @@ LoadedVolume VolumeFileReader::read(const Progress& progress) {
     std::unique_ptr<VolumeFileHeader> header;
     if (format_ == Format::MetaImage || format_ == Format::Nrrd)
         header = std::make_unique<VolumeFileHeader>(path_, format_ == Format::MetaImage);
-    if (format_ == Format::Nrrd)
-        header->checkNrrdStructure(name_); // before VTK's reader sees it
+    if (format_ == Format::Nrrd) // before VTK's reader sees it
+        header->checkNrrdStructure(name_);
+    if (format_ == Format::MetaImage)
+        header->checkMetaImageStructure(name_);
     vtkImageData* image = runReader(reader, header.get(), progress);
     int dims[3];
     image->GetDimensions(dims);

@@ -118,7 +118,7 @@ TEST(BenchOptions, Paper) {
     EXPECT_EQ(q.liveFrames, 2);
     EXPECT_EQ(parsePaperOptions({"--study", "s", "-o", "o", "--quick", "--frames", "4"}).frames, 4);
     const std::string usage = "usage: wvc-bench paper --study STUDY_DIR -o OUT_DIR "
-                              "[--profile paper|80211b|80211n] [--quick] [--frames N]";
+                              "[--profile paper|80211b|80211n|pda] [--quick] [--frames N]";
     expectHelp(parsePaperOptions, usage);
     EXPECT_EQ(errorOf(parsePaperOptions, {"--study"}), "--study needs a value\n" + usage);
     EXPECT_EQ(errorOf(parsePaperOptions, {"-o"}), "-o needs a value\n" + usage);
@@ -128,7 +128,40 @@ TEST(BenchOptions, Paper) {
     EXPECT_EQ(errorOf(parsePaperOptions, {"--study", "s", "-o", "o", "--frames", "0"}),
               "--frames needs a positive integer, got '0'");
     EXPECT_EQ(errorOf(parsePaperOptions, {"--study", "s", "-o", "o", "--profile", "5g"}),
-              "unknown --profile '5g' (paper, 80211b, 80211n)");
+              "unknown --profile '5g' (paper, 80211b, 80211n, pda)");
+    EXPECT_EQ(parsePaperOptions({"--study", "s", "-o", "o", "--profile", "pda"}).profileName,
+              "pda");
+}
+
+TEST(BenchOptions, Load) {
+    const LoadBenchOptions o =
+        parseLoadBenchOptions({"--study", "s", "--clients", "16", "--seconds", "60", "--profile",
+                               "80211b", "--pipelined", "-o", "r.json"});
+    EXPECT_EQ(o.studyDir, "s");
+    EXPECT_EQ(o.clients, 16);
+    EXPECT_DOUBLE_EQ(o.seconds, 60.0);
+    EXPECT_EQ(o.profile, "80211b");
+    EXPECT_TRUE(o.pipelined);
+    EXPECT_EQ(o.output, "r.json");
+    const LoadBenchOptions d =
+        parseLoadBenchOptions({"--study", "s", "--clients", "1", "--seconds", "2.5"});
+    EXPECT_EQ(d.profile, "");
+    EXPECT_FALSE(d.pipelined);
+    EXPECT_DOUBLE_EQ(d.seconds, 2.5);
+    expectHelp(parseLoadBenchOptions, loadBenchUsage());
+    EXPECT_EQ(errorOf(parseLoadBenchOptions, {"--study", "s"}),
+              "--study, --clients and --seconds are required (see --help)");
+    EXPECT_EQ(errorOf(parseLoadBenchOptions, {"--study", "s", "--clients", "0", "--seconds", "1"}),
+              "--clients needs a positive integer, got '0'");
+    EXPECT_EQ(
+        errorOf(parseLoadBenchOptions, {"--study", "s", "--clients", "201", "--seconds", "1"}),
+        "--clients is at most 200 (127.0.0.10 to 127.0.0.209), not 201");
+    EXPECT_EQ(errorOf(parseLoadBenchOptions, {"--study", "s", "--clients", "2", "--seconds", "x"}),
+              "--seconds needs a positive number, got 'x'");
+    EXPECT_EQ(errorOf(parseLoadBenchOptions,
+                      {"--study", "s", "--clients", "2", "--seconds", "1", "--profile", "5g"}),
+              "unknown --profile '5g' (paper, 80211b, 80211n, pda)");
+    EXPECT_EQ(errorOf(parseLoadBenchOptions, {"--bogus"}), "unknown option '--bogus' (see --help)");
 }
 
 TEST(BenchOptions, Prepare) {

@@ -19,7 +19,8 @@ std::string errorOf(const std::vector<std::string>& args) {
 TEST(ServerOptions, EveryOptionIsParsed) {
     const ServerOptions o = ServerOptions::parse(
         {"--listen", "0.0.0.0", "study", "--port", "4242", "--token", "secret", "--tls-cert",
-         "c.pem", "--tls-key", "k.pem", "--viewer-codec", "png", "--viewer-size", "half"});
+         "c.pem", "--tls-key", "k.pem", "--viewer-codec", "png", "--viewer-size", "half",
+         "--max-connections", "500", "--max-connections-per-address", "0"});
     EXPECT_EQ(o.studyDir, "study");
     EXPECT_EQ(o.listen, "0.0.0.0");
     EXPECT_EQ(o.port, 4242);
@@ -28,6 +29,8 @@ TEST(ServerOptions, EveryOptionIsParsed) {
     EXPECT_EQ(o.tlsKey, "k.pem");
     EXPECT_EQ(o.viewerCodec, wvc::protocol::parseCodecWireName("png"));
     EXPECT_EQ(o.viewerSize, static_cast<std::uint8_t>(*wvc::protocol::parseFrameSizeMode("half")));
+    EXPECT_EQ(o.maxConnections, 500);
+    EXPECT_EQ(o.maxConnectionsPerAddress, 0);
     EXPECT_FALSE(o.help);
 }
 
@@ -38,6 +41,8 @@ TEST(ServerOptions, Defaults) {
     EXPECT_EQ(o.token, "");
     EXPECT_FALSE(o.viewerCodec);
     EXPECT_FALSE(o.viewerSize);
+    EXPECT_FALSE(o.maxConnections); // the server's own defaults (ServerLimits) hold
+    EXPECT_FALSE(o.maxConnectionsPerAddress);
 }
 
 TEST(ServerOptions, HelpPrintsTheUsage) {
@@ -60,6 +65,10 @@ TEST(ServerOptions, MistakesInItsOwnWords) {
     EXPECT_EQ(errorOf({"s", "--tls-cert", "c.pem"}),
               "--tls-cert and --tls-key must be given together");
     EXPECT_EQ(errorOf({"s", "--token", std::string(257, 't')}), "--token is longer than 256 bytes");
+    EXPECT_EQ(errorOf({"s", "--max-connections", "-3"}),
+              "--max-connections needs a number from 0 (no cap) to 1000000, not '-3'");
+    EXPECT_EQ(errorOf({"s", "--max-connections-per-address", "x"}),
+              "--max-connections-per-address needs a number from 0 (no cap) to 1000000, not 'x'");
 }
 
 } // namespace

@@ -185,7 +185,8 @@ TEST(ServerEndToEndTls, BothChannelsOverTls) {
     c.connect(server.port(), "tls-token", 3, FrameSizeMode::Half, ca);
     EXPECT_TRUE(c.rendering.socket().isEncrypted());
     EXPECT_TRUE(c.command.socket().isEncrypted());
-    EXPECT_EQ(c.collect(c.send(play(2))).size(), 2u);
+    // More frames than the send limit of 3: TLS reports what it has written, too.
+    EXPECT_EQ(c.collect(c.send(play(12))).size(), 12u);
     // A plain-text client gets nothing from a TLS server.
     RawChannel plain;
     ASSERT_TRUE(plain.connectTo(server.port()));

@@ -199,3 +199,41 @@ TEST(Refusals, NothingReachesStderr) {
 }
 
 } // namespace
+
+TEST(Refusals, MalformedNrrdAndMetaImageHeadersBeforeVtkReadsThem) {
+    // Headers the fuzzer (fuzz_volume_files) found VTK 9.1's readers crash on, and their
+    // kin: each is refused with one sentence before VTK sees the file.
+    const std::string dir = wvc::test::scratchDir("malformed-headers");
+    const std::string voxels(8 * 6 * 5 * 2, '\0');
+    const auto nrrd = [&](const std::string& name, const std::string& header) {
+        std::ofstream(dir + "/" + name, std::ios::binary) << header << voxels;
+        return dir + "/" + name;
+    };
+    expectRefused(nrrd("magic.nrrd", "NRRD0004\xf3\x8b e: short\ndimension: 3\nsizes: 8 6 5\n"
+                                     "encoding: raw\n\n"),
+                  "is not a NRRD file (its first line is not NRRD0001 to NRRD0005)");
+    expectRefused(nrrd("notype.nrrd", "NRRD0004\ndimension: 3\nsizes: 8 6 5\nencoding: raw\n\n"),
+                  "has no \"type\" field in its header");
+    expectRefused(nrrd("bzip.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 8 6 5\n"
+                                    "encoding: bzip2\n\n"),
+                  "has an encoding wvc cannot read (\"bzip2\"; raw, ascii or gzip)");
+    std::ofstream(dir + "/nodata.nhdr") << "NRRD0004\ntype: short\ndimension: 3\n"
+                                           "sizes: 8 6 5\nencoding: raw\ndata file: gone.raw\n";
+    expectRefused(dir + "/nodata.nhdr", "has no voxel data");
+    const auto mha = [&](const std::string& name, const std::string& header) {
+        std::ofstream(dir + "/" + name, std::ios::binary) << header << voxels;
+        return dir + "/" + name;
+    };
+    expectRefused(mha("long.mha", "ObjectType" + std::string(300, 'a') +
+                                      " = Image\nNDims = 3\n"
+                                      "DimSize = 8 6 5\nElementType = MET_SHORT\n"
+                                      "ElementDataFile = LOCAL\n"),
+                  "is not a MetaImage file (a header line longer than 255 bytes or with a NUL "
+                  "byte)");
+    expectRefused(mha("key.mha", "Object\xa5Type = Image\nNDims = 3\nDimSize = 8 6 5\n"
+                                 "ElementType = MET_SHORT\nElementDataFile = LOCAL\n"),
+                  "a header field whose name is not letters, digits and underscores");
+    expectRefused(mha("nodims.mha", "ObjectType = Image\nNDims = 3\nElementType = MET_SHORT\n"
+                                    "ElementDataFile = LOCAL\n"),
+                  "has no DimSize field in its header");
+}
