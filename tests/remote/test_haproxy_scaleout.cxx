@@ -70,132 +70,147 @@ struct Viewer {
     int camera = 0;
     int drops = 0;
     int resumed = 0;
+    bool onFirst = false; ///< its first session was on the first server
     DecodedFramePtr last;
     std::string failure;
 };
 
 } // namespace
 
-TEST(HaproxyScaleOut, TwoServersEightViewersAndOneServerDies) {
-    if (smallStudyDir().empty())
-        GTEST_SKIP() << "the small_study fixture (test-data/small-study) is missing";
-    if (!std::filesystem::exists("/usr/sbin/haproxy"))
-        GTEST_SKIP() << "haproxy is not installed (scripts/install-deps.sh installs it)";
-    const std::string dir = scratchDir("haproxy");
-    std::vector<std::unique_ptr<ServerProcess>> servers;
-    for (const char* name : {"a", "b"}) {
-        std::filesystem::create_directories(dir + "/" + name);
-        servers.push_back(std::make_unique<ServerProcess>(
-            smallStudyDir(), std::vector<std::string>{"--port", "0", "--token", "ward"},
-            dir + "/" + name));
-        ASSERT_TRUE(servers.back()->ok()) << servers.back()->log();
+/// @brief Two servers (with --max-connections-per-address 0, as docs/DEPLOYMENT.md says:
+/// behind HAProxy every connection comes from one address) and HAProxy in front of them.
+class HaproxyScaleOut : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (smallStudyDir().empty())
+            GTEST_SKIP() << "the small_study fixture (test-data/small-study) is missing";
+        if (!std::filesystem::exists("/usr/sbin/haproxy"))
+            GTEST_SKIP() << "haproxy is not installed (scripts/install-deps.sh installs it)";
+        const std::string dir = scratchDir("haproxy");
+        for (const char* name : {"a", "b"}) {
+            std::filesystem::create_directories(dir + "/" + name);
+            servers_.push_back(std::make_unique<ServerProcess>(
+                smallStudyDir(),
+                std::vector<std::string>{"--port", "0", "--token", "ward",
+                                         "--max-connections-per-address", "0"},
+                dir + "/" + name));
+            ASSERT_TRUE(servers_.back()->ok()) << servers_.back()->log();
+        }
+        port_ = freePort();
+        const std::string cfg = configFor(port_, servers_[0]->port(), servers_[1]->port());
+        ASSERT_FALSE(cfg.empty()) << "docs/haproxy.cfg not found";
+        std::ofstream(dir + "/haproxy.cfg") << cfg;
+        haproxy_.setProcessChannelMode(QProcess::MergedChannels);
+        haproxy_.start("/usr/sbin/haproxy",
+                       {"-db", "-f", QString::fromStdString(dir + "/haproxy.cfg")});
+        ASSERT_TRUE(haproxy_.waitForStarted(10000));
+        ASSERT_TRUE(waitFor(
+            [this] {
+                QTcpSocket s;
+                s.connectToHost("127.0.0.1", port_);
+                return s.waitForConnected(200);
+            },
+            10000))
+            << haproxy_.readAll().toStdString();
     }
-    const std::uint16_t port = freePort();
-    const std::string cfg = configFor(port, servers[0]->port(), servers[1]->port());
-    ASSERT_FALSE(cfg.empty()) << "docs/haproxy.cfg not found";
-    std::ofstream(dir + "/haproxy.cfg") << cfg;
-    QProcess haproxy;
-    haproxy.setProcessChannelMode(QProcess::MergedChannels);
-    haproxy.start("/usr/sbin/haproxy", {"-db", "-f", QString::fromStdString(dir + "/haproxy.cfg")});
-    ASSERT_TRUE(haproxy.waitForStarted(10000));
-    ASSERT_TRUE(waitFor(
-        [&] {
-            QTcpSocket s;
-            s.connectToHost("127.0.0.1", port);
-            return s.waitForConnected(200);
-        },
-        10000))
-        << haproxy.readAll().toStdString();
-
-    std::vector<Viewer> viewers(kViewers);
-    for (int i = 0; i < kViewers; ++i) {
-        Viewer& v = viewers[i];
-        v.name = "ward-viewer-" + std::to_string(i);
-        v.camera = 10 + 7 * i;
-        QObject::connect(v.session.get(), &ReconnectingSession::sessionStarted, v.session.get(),
-                         [&v](RemoteSession* s) {
-                             QObject::connect(s, &RemoteSession::frameShown, s,
-                                              [&v](const DecodedFramePtr& f) { v.last = f; });
-                         });
-        QObject::connect(v.session.get(), &ReconnectingSession::ready, v.session.get(),
-                         [&v](bool resumed) {
-                             if (resumed)
-                                 ++v.resumed;
-                             else
-                                 v.session->session()->step(v.camera); // each to its own place
-                         });
-        QObject::connect(v.session.get(), &ReconnectingSession::reconnecting, v.session.get(),
-                         [&v] { ++v.drops; });
-        QObject::connect(v.session.get(), &ReconnectingSession::failed, v.session.get(),
+    void TearDown() override {
+        for (Viewer& v : viewers_)
+            v.session->stop();
+        waitFor([] { return false; }, 300);
+        haproxy_.terminate();
+        haproxy_.waitForFinished(5000);
+    }
+    void connectViewers() {
+        viewers_ = std::vector<Viewer>(kViewers);
+        for (int i = 0; i < kViewers; ++i) {
+            Viewer& v = viewers_[i];
+            v.name = "ward-viewer-" + std::to_string(i);
+            v.camera = 10 + 7 * i;
+            wire(v);
+            ViewerSettings s;
+            s.host = "127.0.0.1";
+            s.port = port_;
+            s.token = "ward";
+            s.clientName = v.name;
+            s.sizeMode = protocol::FrameSizeMode::Half;
+            v.session->connectTo(s);
+        }
+    }
+    static void wire(Viewer& v) {
+        ReconnectingSession* rs = v.session.get();
+        QObject::connect(rs, &ReconnectingSession::sessionStarted, rs, [&v](RemoteSession* s) {
+            QObject::connect(s, &RemoteSession::frameShown, s,
+                             [&v](const DecodedFramePtr& f) { v.last = f; });
+        });
+        QObject::connect(rs, &ReconnectingSession::ready, rs, [&v](bool resumed) {
+            if (resumed)
+                ++v.resumed;
+            else
+                v.session->session()->step(v.camera); // each to its own place
+        });
+        QObject::connect(rs, &ReconnectingSession::reconnecting, rs, [&v] { ++v.drops; });
+        QObject::connect(rs, &ReconnectingSession::failed, rs,
                          [&v](ViewerErrorKind, const QString& m) { v.failure = m.toStdString(); });
-        ViewerSettings s;
-        s.host = "127.0.0.1";
-        s.port = port;
-        s.token = "ward";
-        s.clientName = v.name;
-        s.sizeMode = protocol::FrameSizeMode::Half;
-        v.session->connectTo(s);
     }
-    const auto allAtTheirCamera = [&] {
-        for (const Viewer& v : viewers)
+    /// Every viewer is connected, idle, and shows its own camera.
+    bool allAtTheirCamera() const {
+        for (const Viewer& v : viewers_)
             if (!v.last || v.last->info.cameraIndex != v.camera || !v.session->isReady() ||
                 !v.session->session()->isIdle())
                 return false;
         return true;
-    };
-    // All served.
-    ASSERT_TRUE(waitFor(allAtTheirCamera, 120000)) << servers[0]->log() << servers[1]->log();
-    // Both servers used, and on each every viewer's command channel found its rendering one.
-    std::vector<std::string> onFirst;
-    int connected = 0;
-    for (const auto& server : servers) {
-        const std::string log = server->log();
-        const int here = count(log, " connected from ");
-        EXPECT_GE(here, 1) << log;
-        EXPECT_EQ(count(log, " command channel from "), here) << log;
-        EXPECT_EQ(count(log, "unknown client id"), 0) << log;
-        connected += here;
     }
-    EXPECT_EQ(connected, kViewers);
-    for (const Viewer& v : viewers)
-        if (servers[0]->log().find("name '" + v.name + "'") != std::string::npos)
-            onFirst.push_back(v.name);
-    ASSERT_FALSE(onFirst.empty());
-    ASSERT_LT(onFirst.size(), std::size_t(kViewers));
-
-    // One server dies: its viewers reconnect through HAProxy to the other and resume there.
-    servers[0]->signal(SIGKILL);
-    ASSERT_EQ(servers[0]->waitExit(10000), -1);
-    const auto resumedOnSecond = [&] {
-        for (const Viewer& v : viewers) {
-            const bool wasOnFirst =
-                std::find(onFirst.begin(), onFirst.end(), v.name) != onFirst.end();
-            if (wasOnFirst && v.resumed == 0)
-                return false;
+    /// Both servers used; on each every command channel found its rendering channel.
+    void expectBothServersUsed() {
+        int connected = 0;
+        for (const auto& server : servers_) {
+            const std::string log = server->log();
+            const int here = count(log, " connected from ");
+            EXPECT_GE(here, 1) << log;
+            EXPECT_EQ(count(log, " command channel from "), here) << log;
+            EXPECT_EQ(count(log, "unknown client id"), 0) << log;
+            connected += here;
         }
+        EXPECT_EQ(connected, kViewers);
+        int onFirst = 0;
+        for (Viewer& v : viewers_) {
+            v.onFirst = servers_[0]->log().find("name '" + v.name + "'") != std::string::npos;
+            onFirst += v.onFirst ? 1 : 0;
+        }
+        EXPECT_GT(onFirst, 0);
+        EXPECT_LT(onFirst, kViewers);
+    }
+    std::vector<std::unique_ptr<ServerProcess>> servers_;
+    std::uint16_t port_ = 0;
+    QProcess haproxy_;
+    std::vector<Viewer> viewers_;
+};
+
+TEST_F(HaproxyScaleOut, TwoServersEightViewersAndOneServerDies) {
+    connectViewers();
+    ASSERT_TRUE(waitFor([this] { return allAtTheirCamera(); }, 120000))
+        << servers_[0]->log() << servers_[1]->log();
+    expectBothServersUsed();
+    // One server dies: its viewers reconnect through HAProxy to the other and resume there.
+    servers_[0]->signal(SIGKILL);
+    ASSERT_EQ(servers_[0]->waitExit(10000), -1);
+    const auto resumedOnSecond = [this] {
+        for (const Viewer& v : viewers_)
+            if (v.onFirst && v.resumed == 0)
+                return false;
         return allAtTheirCamera();
     };
-    EXPECT_TRUE(waitFor(resumedOnSecond, 60000)) << servers[1]->log();
-    const std::string second = servers[1]->log();
-    for (const Viewer& v : viewers) {
-        const bool wasOnFirst = std::find(onFirst.begin(), onFirst.end(), v.name) != onFirst.end();
+    EXPECT_TRUE(waitFor(resumedOnSecond, 60000)) << servers_[1]->log();
+    const std::string second = servers_[1]->log();
+    for (const Viewer& v : viewers_) {
         EXPECT_TRUE(v.failure.empty()) << v.name << ": " << v.failure;
         EXPECT_EQ(v.last ? v.last->info.cameraIndex : -1, v.camera) << v.name;
-        if (wasOnFirst) {
-            EXPECT_GE(v.drops, 1) << v.name;
-            EXPECT_EQ(v.resumed, 1) << v.name;
-        } else {
-            EXPECT_EQ(v.drops, 0) << v.name << " was on the server that stayed";
-        }
+        EXPECT_EQ(v.drops > 0, v.onFirst) << v.name; // only the dead server's viewers dropped
+        EXPECT_EQ(v.resumed, v.onFirst ? 1 : 0) << v.name;
         EXPECT_NE(second.find("name '" + v.name + "'"), std::string::npos) << v.name;
     }
     EXPECT_EQ(count(second, " command channel from "), count(second, " connected from "));
-    for (Viewer& v : viewers)
-        v.session->stop();
-    waitFor([] { return false; }, 300);
-    haproxy.terminate();
-    haproxy.waitForFinished(5000);
-    EXPECT_EQ(servers[1]->terminate(), 0);
+    EXPECT_EQ(servers_[1]->terminate(), 0);
 }
 
 int main(int argc, char** argv) {
