@@ -46,7 +46,7 @@ function(wvc_add_fuzzer)
   if(NOT F_RSS_MB)
     set(F_RSS_MB 2048)
   endif()
-  set(options -rss_limit_mb=${F_RSS_MB})
+  set(options -rss_limit_mb=${F_RSS_MB} -timeout=10) # an input that takes 10 s is a hang
   if(F_MAX_LEN)
     list(APPEND options -max_len=${F_MAX_LEN})
   endif()

@@ -23,6 +23,14 @@ std::string lowerTrimmed(std::string s) {
     return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
 }
 
+/// A NUL or another control byte (but tab and carriage return): not header text. (VTK
+/// 9.1's NRRD reader loops forever on a NUL in its header.)
+bool hasControlByte(const std::string& line) {
+    return std::any_of(line.begin(), line.end(), [](unsigned char ch) {
+        return (ch < 0x20 && ch != '\t' && ch != '\r') || ch == 0x7f;
+    });
+}
+
 /// Splits "key = value" (MetaImage) or "key: value" (NRRD); false for other lines.
 bool splitField(const std::string& line, bool metaImage, std::string* key, std::string* value) {
     const auto at = metaImage ? line.find('=') : line.find(": ");
@@ -78,6 +86,8 @@ VolumeFileHeader::VolumeFileHeader(const std::string& path, bool metaImage)
         }
         if (metaImage)
             checkMetaImageLine(line);
+        else if (hasControlByte(line))
+            controlByte_ = true;
         if (!splitField(line, metaImage, &key, &value))
             continue;
         parseField(key, value, in.tellg());
@@ -90,8 +100,8 @@ VolumeFileHeader::VolumeFileHeader(const std::string& path, bool metaImage)
 void VolumeFileHeader::checkMetaImageLine(const std::string& line) {
     if (!badLine_.empty())
         return;
-    if (line.size() > 255 || line.find('\0') != std::string::npos) {
-        badLine_ = "a header line longer than 255 bytes or with a NUL byte";
+    if (line.size() > 255 || hasControlByte(line)) {
+        badLine_ = "a header line longer than 255 bytes or with a control byte";
         return;
     }
     const auto equals = line.find('=');
@@ -182,6 +192,8 @@ void VolumeFileHeader::checkNrrdStructure(const std::string& name) const {
                        magic_[7] >= '1' && magic_[7] <= '5';
     if (!magic)
         throw InputError(name + " is not a NRRD file (its first line is not NRRD0001 to NRRD0005)");
+    if (controlByte_)
+        throw InputError(name + " is not a NRRD file (a control byte in its header)");
     for (const char* field : {"type", "dimension", "sizes", "encoding"})
         if (!fields_.count(field))
             throw InputError(name + " has no \"" + field + "\" field in its header");

@@ -20,10 +20,12 @@ public:
 
     /// NRRD: throws InputError unless the header is one VTK's reader handles safely: the
     /// magic line NRRD0001 to NRRD0005, the fields type, dimension, sizes and encoding (raw or
-    /// ascii), and voxel data that exists. (VTK 9.1 reads from a null stream otherwise.)
+    /// ascii or gzip), header lines of text (no control bytes), and voxel data that exists.
+    /// (VTK 9.1 reads from a null stream, or loops forever, otherwise.)
     void checkNrrdStructure(const std::string& name) const;
     /// MetaImage: throws InputError unless every header line is "Key = value" with a key of
-    /// letters, digits and underscores, no line is longer than 255 bytes or holds a NUL, and
+    /// letters, digits and underscores, no line is longer than 255 bytes or holds a control
+    /// byte, and
     /// NDims, DimSize, ElementType and ElementDataFile are there. (VTK 9.1's MetaIO copies
     /// field names into fixed buffers without checking their length.)
     void checkMetaImageStructure(const std::string& name) const;
@@ -51,6 +53,7 @@ private:
     std::set<std::string> fields_; ///< keys seen
     std::string encoding_;         ///< NRRD encoding, lower case
     std::string badLine_;          ///< MetaImage: why the first malformed line is
+    bool controlByte_ = false;     ///< NRRD: a header line holds a control byte
     std::string dataFile_;
     bool dataFileList_ = false; ///< the voxels are in several files (LIST, a pattern)
     std::streamoff dataOffset_ = -1;

@@ -212,6 +212,11 @@ TEST(Refusals, MalformedNrrdAndMetaImageHeadersBeforeVtkReadsThem) {
     expectRefused(nrrd("magic.nrrd", "NRRD0004\xf3\x8b e: short\ndimension: 3\nsizes: 8 6 5\n"
                                      "encoding: raw\n\n"),
                   "is not a NRRD file (its first line is not NRRD0001 to NRRD0005)");
+    expectRefused(nrrd("nul.nrrd", std::string("NRRD0004\ntype: short\ndimension: 3\n"
+                                               "sizes: 8 6 5\nspace directions: (1,0,0) \x01\0 x\n"
+                                               "encoding: raw\n\n",
+                                               93)),
+                  "is not a NRRD file (a control byte in its header)");
     expectRefused(nrrd("notype.nrrd", "NRRD0004\ndimension: 3\nsizes: 8 6 5\nencoding: raw\n\n"),
                   "has no \"type\" field in its header");
     expectRefused(nrrd("bzip.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 8 6 5\n"
@@ -228,7 +233,7 @@ TEST(Refusals, MalformedNrrdAndMetaImageHeadersBeforeVtkReadsThem) {
                                       " = Image\nNDims = 3\n"
                                       "DimSize = 8 6 5\nElementType = MET_SHORT\n"
                                       "ElementDataFile = LOCAL\n"),
-                  "is not a MetaImage file (a header line longer than 255 bytes or with a NUL "
+                  "is not a MetaImage file (a header line longer than 255 bytes or with a control "
                   "byte)");
     expectRefused(mha("key.mha", "Object\xa5Type = Image\nNDims = 3\nDimSize = 8 6 5\n"
                                  "ElementType = MET_SHORT\nElementDataFile = LOCAL\n"),
