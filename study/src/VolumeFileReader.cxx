@@ -1,5 +1,6 @@
 #include "VolumeFileReader.h"
 
+#include "NiftiHeaderCheck.h"
 #include "VolumeChecks.h"
 #include "VolumeFileHeader.h"
 
@@ -186,6 +187,8 @@ LoadedVolume VolumeFileReader::read(const Progress& progress) {
         header->checkNrrdStructure(name_);
     if (format_ == Format::MetaImage)
         header->checkMetaImageStructure(name_);
+    if (format_ == Format::Nifti)
+        checkNiftiHeader(path_, name_);
     vtkImageData* image = runReader(reader, header.get(), progress);
     int dims[3];
     image->GetDimensions(dims);

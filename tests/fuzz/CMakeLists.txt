@@ -24,13 +24,13 @@ foreach(module CommonCore CommonDataModel CommonExecutionModel CommonMath Common
   list(APPEND vtk_libs $<TARGET_FILE:VTK::${module}>)
 endforeach()
 set(volume_sources VolumeFileReader VolumeFileHeader VolumeChecks VolumeReaderMessages
-  VolumeReaderOutputWindow)
+  VolumeReaderOutputWindow NiftiHeaderCheck)
 list(TRANSFORM volume_sources PREPEND ${study_dir}/src/)
 list(TRANSFORM volume_sources APPEND .cxx)
 wvc_add_fuzzer(NAME fuzz_volume_files LABEL unit CORPUS ${corpus}/fuzz_volume_files
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_volume_files.cxx ${volume_sources}
   INCLUDES ${study_dir}/include ${study_dir}/src ${core_dir}/include ${vtk_include}
-  LIBS ${vtk_libs} MAX_LEN 65536)
+  LIBS ${vtk_libs} ${ZLIB_LIBRARIES} MAX_LEN 65536)
 
 set(folder_sources StudyFolder StudyFolderStaging StudyFileChecks StudyVtkFiles
   StudyCenterlineCsv)

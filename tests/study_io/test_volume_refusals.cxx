@@ -241,4 +241,14 @@ TEST(Refusals, MalformedNrrdAndMetaImageHeadersBeforeVtkReadsThem) {
     expectRefused(mha("nodims.mha", "ObjectType = Image\nNDims = 3\nElementType = MET_SHORT\n"
                                     "ElementDataFile = LOCAL\n"),
                   "has no DimSize field in its header");
+    // NIfTI: a header of zeros but its size (VTK took it for ANALYZE and crashed), and one
+    // without the single-file magic.
+    std::string nifti(352, '\0');
+    nifti[0] = '\x5c';
+    nifti[1] = '\x01';
+    std::ofstream(dir + "/zeros.nii", std::ios::binary) << nifti;
+    expectRefused(dir + "/zeros.nii", "not a single-file NIfTI image (no \"n+1\" magic)");
+    nifti.replace(344, 4, std::string("n+1\0", 4));
+    std::ofstream(dir + "/nodims.nii", std::ios::binary) << nifti;
+    expectRefused(dir + "/nodims.nii", "0 dimensions in its NIfTI header (1 to 7 make sense)");
 }
