@@ -1,7 +1,8 @@
 # libFuzzer targets. libFuzzer needs clang and the main build uses g++, so each target is one
 # clang++ command over its sources (-fsanitize=fuzzer,address,undefined), linked against the
-# system libraries it needs. Each registers two ctests: NAME (20 s of fuzzing from its
-# checked-in seed corpus into a scratch corpus) and, when tests/fuzz/regressions/NAME holds
+# system libraries it needs. Each registers two ctests: NAME (8 s of fuzzing from its
+# checked-in seed corpus into an emptied scratch corpus, with a fixed seed so that a run
+# repeats: exploring is scripts/fuzz.sh's job) and, when tests/fuzz/regressions/NAME holds
 # inputs, NAME_regressions (each input once: every crash a fuzzer found stays fixed).
 # build/fuzzers.txt lists them for scripts/fuzz.sh. Not built in sanitizer builds (they are
 # instrumented already) or where clang++ cannot link libFuzzer.
@@ -54,7 +55,7 @@ function(wvc_add_fuzzer)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/${F_NAME}-work)
   set(lsan "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitizers/lsan.supp")
   add_test(NAME ${F_NAME}
-    COMMAND sh -c "mkdir -p '${work}' && exec env ${lsan} '${out}' -max_total_time=20 -print_final_stats=1 ${option_text} '${work}' '${F_CORPUS}'")
+    COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && exec env ${lsan} '${out}' -seed=1 -max_total_time=8 -print_final_stats=1 ${option_text} '${work}' '${F_CORPUS}'")
   set_tests_properties(${F_NAME} PROPERTIES LABELS "${F_LABEL};fuzz" TIMEOUT 180)
   set(regressions ${CMAKE_SOURCE_DIR}/tests/fuzz/regressions/${F_NAME})
   file(GLOB found ${regressions}/*)

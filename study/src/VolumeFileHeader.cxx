@@ -36,7 +36,9 @@ bool splitField(const std::string& line, bool metaImage, std::string* key, std::
     const auto at = metaImage ? line.find('=') : line.find(": ");
     if (at == std::string::npos)
         return false;
-    *key = lowerTrimmed(line.substr(0, at));
+    // NRRD field names are exact, as VTK's reader matches them ("Sizes" or " sizes" is
+    // another field); MetaImage keys are not case-sensitive.
+    *key = metaImage ? lowerTrimmed(line.substr(0, at)) : line.substr(0, at);
     *value = line.substr(at + (metaImage ? 1 : 2));
     const auto first = value->find_first_not_of(" \t");
     const auto last = value->find_last_not_of(" \t\r");
@@ -136,6 +138,12 @@ void VolumeFileHeader::parseField(const std::string& key, const std::string& val
     fields_.insert(key);
     if (key == "encoding")
         encoding_ = lower;
+    if (!metaImage_ && key == "dimension")
+        dimension_ = lower;
+    if (!metaImage_ && key == "sizes") {
+        sizes_ = lower;
+        sizesBeforeDimension_ = sizesBeforeDimension_ || dimension_.empty();
+    }
     if ((key == "compresseddata" && lower == "true") || (key == "encoding" && lower != "raw") ||
         key == "line skip" || key == "byte skip" || (key == "headersize" && lower != "0"))
         checkable_ = false;
@@ -187,6 +195,26 @@ void VolumeFileHeader::finishGeometry() {
     originLps_[1] *= flip;
 }
 
+bool VolumeFileHeader::sizesMatchDimension() const {
+    const auto whole = [](const std::string& token) {
+        return !token.empty() && token.size() <= 9 &&
+               std::all_of(token.begin(), token.end(),
+                           [](unsigned char ch) { return std::isdigit(ch); }) &&
+               std::stol(token) > 0;
+    };
+    if (sizesBeforeDimension_ || !whole(dimension_) || std::stol(dimension_) > 16)
+        return false;
+    std::istringstream in(sizes_);
+    std::string token;
+    long count = 0;
+    while (in >> token) {
+        if (!whole(token))
+            return false;
+        ++count;
+    }
+    return count == std::stol(dimension_);
+}
+
 void VolumeFileHeader::checkNrrdStructure(const std::string& name) const {
     const bool magic = magic_.size() == 8 && magic_.compare(0, 7, "NRRD000") == 0 &&
                        magic_[7] >= '1' && magic_[7] <= '5';
@@ -197,6 +225,9 @@ void VolumeFileHeader::checkNrrdStructure(const std::string& name) const {
     for (const char* field : {"type", "dimension", "sizes", "encoding"})
         if (!fields_.count(field))
             throw InputError(name + " has no \"" + field + "\" field in its header");
+    if (!sizesMatchDimension())
+        throw InputError(name + " has no usable \"dimension\" and \"sizes\" (1 to 16 axes, a " +
+                         "positive whole number of voxels each)");
     static const std::set<std::string> encodings{"raw", "ascii", "text", "txt", "gzip", "gz"};
     if (!encodings.count(encoding_))
         throw InputError(name + " has an encoding wvc cannot read (\"" + encoding_.substr(0, 32) +

@@ -20,7 +20,8 @@ public:
 
     /// NRRD: throws InputError unless the header is one VTK's reader handles safely: the
     /// magic line NRRD0001 to NRRD0005, the fields type, dimension, sizes and encoding (raw or
-    /// ascii or gzip), header lines of text (no control bytes), and voxel data that exists.
+    /// ascii or gzip), a dimension of 1 to 16 followed by as many positive sizes, header lines of
+    /// text (no control bytes), and voxel data that exists.
     /// (VTK 9.1 reads from a null stream, or loops forever, otherwise.)
     void checkNrrdStructure(const std::string& name) const;
     /// MetaImage: throws InputError unless every header line is "Key = value" with a key of
@@ -45,15 +46,19 @@ private:
     void parseField(const std::string& key, const std::string& value, std::streamoff next);
     void checkMetaImageLine(const std::string& line);
     void finishGeometry();
+    bool sizesMatchDimension() const;
 
     std::string path_;
     bool metaImage_;
     bool checkable_ = true;
-    std::string magic_;            ///< the first line
-    std::set<std::string> fields_; ///< keys seen
-    std::string encoding_;         ///< NRRD encoding, lower case
-    std::string badLine_;          ///< MetaImage: why the first malformed line is
-    bool controlByte_ = false;     ///< NRRD: a header line holds a control byte
+    std::string magic_;                 ///< the first line
+    std::set<std::string> fields_;      ///< keys seen
+    std::string encoding_;              ///< NRRD encoding, lower case
+    std::string dimension_;             ///< NRRD dimension, lower case
+    std::string sizes_;                 ///< NRRD sizes, lower case
+    bool sizesBeforeDimension_ = false; ///< NRRD: VTK reads sizes as long as dimension says
+    std::string badLine_;               ///< MetaImage: why the first malformed line is
+    bool controlByte_ = false;          ///< NRRD: a header line holds a control byte
     std::string dataFile_;
     bool dataFileList_ = false; ///< the voxels are in several files (LIST, a pattern)
     std::streamoff dataOffset_ = -1;

@@ -3,6 +3,7 @@
 #include "NiftiHeaderCheck.h"
 #include "VolumeChecks.h"
 #include "VolumeFileHeader.h"
+#include "VtiCompressionCheck.h"
 
 #include "wvc/core/Error.h"
 
@@ -189,6 +190,8 @@ LoadedVolume VolumeFileReader::read(const Progress& progress) {
         header->checkMetaImageStructure(name_);
     if (format_ == Format::Nifti)
         checkNiftiHeader(path_, name_);
+    if (format_ == Format::Vti)
+        checkVtiCompression(path_, name_);
     vtkImageData* image = runReader(reader, header.get(), progress);
     int dims[3];
     image->GetDimensions(dims);

@@ -24,7 +24,7 @@ foreach(module CommonCore CommonDataModel CommonExecutionModel CommonMath Common
   list(APPEND vtk_libs $<TARGET_FILE:VTK::${module}>)
 endforeach()
 set(volume_sources VolumeFileReader VolumeFileHeader VolumeChecks VolumeReaderMessages
-  VolumeReaderOutputWindow NiftiHeaderCheck)
+  VolumeReaderOutputWindow NiftiHeaderCheck VtiCompressionCheck)
 list(TRANSFORM volume_sources PREPEND ${study_dir}/src/)
 list(TRANSFORM volume_sources APPEND .cxx)
 wvc_add_fuzzer(NAME fuzz_volume_files LABEL unit CORPUS ${corpus}/fuzz_volume_files

@@ -222,6 +222,16 @@ TEST(Refusals, MalformedNrrdAndMetaImageHeadersBeforeVtkReadsThem) {
     expectRefused(nrrd("bzip.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 8 6 5\n"
                                     "encoding: bzip2\n\n"),
                   "has an encoding wvc cannot read (\"bzip2\"; raw, ascii or gzip)");
+    expectRefused(nrrd("dimension.nrrd", "NRRD0004\ntype: short\ndimension: \x89\n"
+                                         "sizes: 8 6 5\nencoding: raw\n\n"),
+                  "has no usable \"dimension\" and \"sizes\" (1 to 16 axes, a positive whole "
+                  "number of voxels each)");
+    expectRefused(nrrd("sizes.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 8 6\n"
+                                     "encoding: raw\n\n"),
+                  "has no usable \"dimension\"");
+    expectRefused(nrrd("order.nrrd", "NRRD0004\ntype: short\ndimensio : 3\nsizes: 8 6 5\n"
+                                     "dimension: 3\nencoding: raw\n\n"),
+                  "has no usable \"dimension\"");
     std::ofstream(dir + "/nodata.nhdr") << "NRRD0004\ntype: short\ndimension: 3\n"
                                            "sizes: 8 6 5\nencoding: raw\ndata file: gone.raw\n";
     expectRefused(dir + "/nodata.nhdr", "has no voxel data");
@@ -251,4 +261,44 @@ TEST(Refusals, MalformedNrrdAndMetaImageHeadersBeforeVtkReadsThem) {
     nifti.replace(344, 4, std::string("n+1\0", 4));
     std::ofstream(dir + "/nodims.nii", std::ios::binary) << nifti;
     expectRefused(dir + "/nodims.nii", "0 dimensions in its NIfTI header (1 to 7 make sense)");
+}
+
+TEST(Refusals, CompressedVtiBlockHeadersBeforeVtkReadsThem) {
+    // VTK allocates what a block header announces: fuzz_volume_files made it take 2 GB for a
+    // 700-byte file. Compressed files in each layout VTK writes still read.
+    const std::string dir = wvc::test::scratchDir("vti-blocks");
+    vtkSmartPointer<vtkImageData> ct = patternImage(32, 32, 8, VTK_SHORT, kOrigin, kSpacing);
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputData(ct);
+    writer->SetDataModeToBinary(); // inline base64
+    writer->SetFileName((dir + "/inline.vti").c_str());
+    ASSERT_EQ(writer->Write(), 1);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetHeaderTypeToUInt64();
+    writer->SetCompressorTypeToLZ4();
+    writer->SetFileName((dir + "/raw.vti").c_str());
+    ASSERT_EQ(writer->Write(), 1);
+    for (const char* name : {"/inline.vti", "/raw.vti"})
+        EXPECT_EQ(wvc::readCtVolume(dir + name).ct->GetNumberOfPoints(), 32 * 32 * 8) << name;
+    std::ifstream in(dir + "/raw.vti", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    const std::size_t header = bytes.find('_', bytes.find("<AppendedData")) + 1;
+    const auto patch = [&](const std::string& file, std::size_t word, std::uint64_t value) {
+        std::string b = bytes;
+        for (int k = 0; k < 8; ++k) // little-endian UInt64
+            b[header + word * 8 + k] = char((value >> (8 * k)) & 0xff);
+        std::ofstream(dir + file, std::ios::binary) << b;
+        return dir + file;
+    };
+    expectRefused(patch("/huge-block.vti", 2, 3u << 30),
+                  "has a compressed array announcing blocks larger than its image");
+    expectRefused(patch("/huge-compressed.vti", 3, 1u << 31),
+                  "has a compressed block larger than the file");
+    expectRefused(patch("/many-blocks.vti", 0, 1ull << 40),
+                  "has a compressed array announcing more blocks than the file holds");
+    std::string shifted = bytes;
+    shifted.insert(header - 1, "\xff\xff");
+    std::ofstream(dir + "/shifted.vti", std::ios::binary) << shifted;
+    expectRefused(dir + "/shifted.vti", "has appended data that does not start with \"_\"");
 }
