@@ -16,6 +16,7 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QTimer>
 
 #include <nlohmann/json.hpp>
 
@@ -40,12 +41,15 @@ double nowS() {
 }
 
 /// Runs the event loop until `until` (seconds of nowS()) or `stop()`; calls `tick` about
-/// every `tickS`.
+/// every `tickS`. It sleeps while nothing happens (a 20 ms timer wakes it to look at the
+/// clock): a spinning loop would take a core from the server it measures.
 void pump(double until, const std::function<bool()>& stop = {},
           const std::function<void()>& tick = {}, double tickS = 0.5) {
+    QTimer wake;
+    wake.start(20);
     double nextTick = nowS();
     while (nowS() < until && !(stop && stop())) {
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents);
         if (tick && nowS() >= nextTick) {
             tick();
             nextTick += tickS;
