@@ -6,6 +6,8 @@
 #include <QObject>
 #include <QThread>
 
+#include <atomic>
+
 namespace wvc {
 
 RenderWorker::RenderWorker(Factory factory) : ownThread_(std::make_unique<QThread>()) {
@@ -54,10 +56,21 @@ RenderWorker::~RenderWorker() {
 }
 
 void RenderWorker::runBlocking(const std::function<void()>& fn) {
-    if (anchor_->thread() == QThread::currentThread())
+    if (anchor_->thread() == QThread::currentThread()) {
         fn();
-    else
-        QMetaObject::invokeMethod(anchor_, fn, Qt::BlockingQueuedConnection);
+        return;
+    }
+    // Qt's blocking queued call already orders fn's writes before the return; the atomic
+    // says so to ThreadSanitizer too, which cannot see into an uninstrumented Qt.
+    std::atomic<bool> done{false};
+    QMetaObject::invokeMethod(
+        anchor_,
+        [&] {
+            fn();
+            done.store(true, std::memory_order_release);
+        },
+        Qt::BlockingQueuedConnection);
+    (void)done.load(std::memory_order_acquire);
 }
 
 void RenderWorker::createSource(Factory& factory) {
