@@ -1,5 +1,5 @@
 /// @file PaperBench.cxx
-/// @brief `wvc-bench paper --study DIR -o OUT [--profile paper|80211b|80211n] [--quick]
+/// @brief `wvc-bench paper --study DIR -o OUT [--profile paper|80211b|80211n|pda] [--quick]
 /// [--frames N]`: the paper's experiments (section 7) side by side in one run, through the
 /// real server, a simulated link and real headless clients; writes results.json, report.md
 /// and PNG plots.
@@ -111,7 +111,8 @@ int runPaper(int argc, char** argv) {
                           {"bytes_per_s", profile.bytesPerSecond},
                           {"burst_bytes", profile.burstBytes},
                           {"one_way_delay_s", profile.oneWayDelayS},
-                          {"jitter_s", profile.jitterS}};
+                          {"jitter_s", profile.jitterS},
+                          {"device_frame_s", profile.deviceFrameS}};
     results["quick"] = o.quick;
     results["cached_samples"] = o.samples;
     results["machine"] = machine(h);

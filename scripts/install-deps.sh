@@ -9,6 +9,7 @@ packages=(
   libdcmtk-dev dcmtk
   libgtest-dev orthanc curl
   xvfb xauth mesa-utils libgl1-mesa-dri
+  haproxy
   clang clang-format libclang-rt-14-dev
   imagemagick python3 python3-pil
   poppler-utils dicom3tools

@@ -17,6 +17,7 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace {
@@ -43,6 +44,16 @@ void quitOnSignals(QCoreApplication& app) {
     std::signal(SIGPIPE, SIG_IGN);
 }
 
+/// A connection flood must meet the connection caps, not the descriptor limit: raise the
+/// soft limit on open files to the hard one.
+void raiseOpenFileLimit() {
+    rlimit limit{};
+    if (::getrlimit(RLIMIT_NOFILE, &limit) == 0 && limit.rlim_cur < limit.rlim_max) {
+        limit.rlim_cur = limit.rlim_max;
+        ::setrlimit(RLIMIT_NOFILE, &limit);
+    }
+}
+
 void flushBriefly(QCoreApplication& app) {
     QElapsedTimer timer;
     timer.start();
@@ -59,6 +70,10 @@ wvc::ServerConfig configFor(const wvc::ServerOptions& o, const wvc::Study& study
     config.tlsKeyPath = o.tlsKey;
     config.viewerDefaults.codec = o.viewerCodec;
     config.viewerDefaults.sizeMode = o.viewerSize;
+    if (o.maxConnections)
+        config.limits.admission.maxConnections = *o.maxConnections;
+    if (o.maxConnectionsPerAddress)
+        config.limits.admission.maxConnectionsPerAddress = *o.maxConnectionsPerAddress;
     config.study.name = std::filesystem::path(o.studyDir).filename().string();
     if (config.study.name.empty())
         config.study.name = std::filesystem::path(o.studyDir).parent_path().filename().string();
@@ -71,6 +86,7 @@ wvc::ServerConfig configFor(const wvc::ServerOptions& o, const wvc::Study& study
 }
 
 int run(int argc, char** argv) {
+    raiseOpenFileLimit();
     QCoreApplication app(argc, argv);
     const wvc::ServerOptions options =
         wvc::ServerOptions::parse(std::vector<std::string>(argv + 1, argv + argc));

@@ -4,6 +4,8 @@
 #include "wvc/study/StudyFolder.h"
 
 #include "StudyCenterlineCsv.h"
+#include "StudyFileChecks.h"
+#include "StudyFolderStaging.h"
 #include "StudyVtkFiles.h"
 
 #include "wvc/core/AtomicFile.h"
@@ -282,23 +284,44 @@ vtkSmartPointer<vtkImageData> readOptionalImage(const std::string& path, int sca
 /// stay as they are on disk.
 void writeFiles(const std::string& dir, const Study& study, bool withCt) {
     checkStudyComplete(study);
-    makeDirectory(dir);
-    // A study.json only ever sits beside a complete set of files.
-    const std::string jsonPath = join(dir, "study.json");
-    if (::unlink(jsonPath.c_str()) != 0 && errno != ENOENT)
-        throw IoError("cannot replace " + jsonPath + ": " + std::strerror(errno));
+    std::vector<std::string> names(std::begin(kDataFiles), std::end(kDataFiles));
+    names.push_back(kRegionsFile);
+    names.push_back(kPreparedLumenFile);
+    names.push_back("study.json");
+    StudyFolderStaging staging(dir, names);
+    const auto image = [&](const char* name, vtkImageData* data) {
+        staging.write(name, [data](const std::string& p) { StudyVtkFiles::writeImage(p, data); });
+    };
+    const auto mesh = [&](const char* name, vtkPolyData* data) {
+        staging.write(name,
+                      [data](const std::string& p) { StudyVtkFiles::writePolyData(p, data); });
+    };
     if (withCt)
-        StudyVtkFiles::writeImage(join(dir, "ct.vti"), study.ct);
-    StudyVtkFiles::writeImage(join(dir, "lumen.vti"), study.lumen);
-    StudyVtkFiles::writeImage(join(dir, "distance.vti"), study.distance);
-    StudyVtkFiles::writePolyData(join(dir, "colon.vtp"), study.surface);
-    StudyVtkFiles::writePolyData(join(dir, "centerline.vtp"), study.centerline);
-    writeFileAtomically(join(dir, "centerline.csv"),
-                        StudyCenterlineCsv::format(study.path, study.info));
-    if (withCt)
-        writeOptionalImage(join(dir, kRegionsFile), study.regions);
-    writeOptionalImage(join(dir, kPreparedLumenFile), study.preparedLumen);
-    writeFileAtomically(jsonPath, infoToJson(study.info).dump(2) + "\n");
+        image("ct.vti", study.ct);
+    image("lumen.vti", study.lumen);
+    image("distance.vti", study.distance);
+    mesh("colon.vtp", study.surface);
+    mesh("centerline.vtp", study.centerline);
+    staging.write("centerline.csv", [&](const std::string& p) {
+        writeFileAtomically(p, StudyCenterlineCsv::format(study.path, study.info));
+    });
+    if (withCt && study.regions)
+        image(kRegionsFile, study.regions);
+    if (study.preparedLumen)
+        image(kPreparedLumenFile, study.preparedLumen);
+    json j = infoToJson(study.info);
+    json files = staging.manifest(); // sizes and CRC-32s, checked when the study is opened
+    if (!withCt) // the files a correction leaves as they are keep their entries
+        for (const char* name : {"ct.vti", kRegionsFile})
+            if (isFile(join(dir, name)))
+                files[name] = StudyFileChecks::describe(join(dir, name));
+    j["files"] = files;
+    staging.commit(j.dump(2) + "\n");
+    // Optional files the study no longer has go (not in the manifest, not read back).
+    if (!study.preparedLumen)
+        writeOptionalImage(join(dir, kPreparedLumenFile), nullptr);
+    if (withCt && !study.regions)
+        writeOptionalImage(join(dir, kRegionsFile), nullptr);
 }
 
 } // namespace
@@ -313,10 +336,12 @@ void StudyFolder::writeCorrected(const std::string& dir, const Study& study) {
 
 Study StudyFolder::read(const std::string& dir) {
     Study s;
-    s.info = infoFromJson(readJson(join(dir, "study.json")));
+    const json j = readJson(join(dir, "study.json"));
+    s.info = infoFromJson(j);
     for (const char* name : kDataFiles)
         if (!isFile(join(dir, name)))
             throw InputError(std::string("study file ") + name + " is missing");
+    StudyFileChecks::verifyAll(dir, j); // before any file is parsed
     s.path = StudyCenterlineCsv::read(join(dir, "centerline.csv"), s.info);
     s.ct = StudyVtkFiles::readImage(join(dir, "ct.vti"));
     checkVolume(s.ct, "ct.vti", VTK_SHORT, s.info);

@@ -1,7 +1,9 @@
 #include "VolumeFileReader.h"
 
+#include "NiftiHeaderCheck.h"
 #include "VolumeChecks.h"
 #include "VolumeFileHeader.h"
+#include "VtiCompressionCheck.h"
 
 #include "wvc/core/Error.h"
 
@@ -182,6 +184,14 @@ LoadedVolume VolumeFileReader::read(const Progress& progress) {
     std::unique_ptr<VolumeFileHeader> header;
     if (format_ == Format::MetaImage || format_ == Format::Nrrd)
         header = std::make_unique<VolumeFileHeader>(path_, format_ == Format::MetaImage);
+    if (format_ == Format::Nrrd) // before VTK's reader sees it
+        header->checkNrrdStructure(name_);
+    if (format_ == Format::MetaImage)
+        header->checkMetaImageStructure(name_);
+    if (format_ == Format::Nifti)
+        checkNiftiHeader(path_, name_);
+    if (format_ == Format::Vti)
+        checkVtiCompression(path_, name_);
     vtkImageData* image = runReader(reader, header.get(), progress);
     int dims[3];
     image->GetDimensions(dims);

@@ -5,6 +5,7 @@
 #include "wvc/core/Error.h"
 #include "wvc/protocol/MessageEncoder.h"
 
+#include <QHostAddress>
 #include <QSslSocket>
 #include <QTcpSocket>
 
@@ -70,6 +71,14 @@ QTcpSocket* ViewerConnection::makeSocket() {
         socket = new QTcpSocket(this);
     }
     socket->setSocketOption(QAbstractSocket::LowDelayOption, 1);
+    if (!settings_.localAddress.empty() &&
+        !socket->bind(QHostAddress(QString::fromStdString(settings_.localAddress)), 0)) {
+        const QString why = socket->errorString();
+        delete socket;
+        fail(ViewerErrorKind::ServerGone,
+             "cannot connect from " + QString::fromStdString(settings_.localAddress) + ": " + why);
+        return nullptr;
+    }
     return socket;
 }
 
@@ -230,6 +239,8 @@ void ViewerConnection::onRefusal(const Refusal& refusal) {
         return retryWithoutFeatures(); // a server from before the reading extension
     if (refusal.reason == RefusalReason::VersionMismatch)
         return fail(ViewerErrorKind::VersionMismatch, why);
+    if (refusal.reason == RefusalReason::ShuttingDown) // its goodbye: worth another try later
+        return fail(ViewerErrorKind::ServerGone, serverName() + " is shutting down");
     fail(ViewerErrorKind::Refused, why);
 }
 
