@@ -41,20 +41,6 @@ bool isFile(const std::string& path) {
     return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-void makeDirectory(const std::string& dir) {
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) == 0) {
-        if (!S_ISDIR(st.st_mode))
-            throw IoError("cannot write the study: " + dir + " exists and is not a folder");
-        return;
-    }
-    const auto slash = dir.find_last_of('/', dir.size() > 1 ? dir.size() - 2 : 0);
-    if (slash != std::string::npos && slash > 0)
-        makeDirectory(dir.substr(0, slash));
-    if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
-        throw IoError("cannot create the study folder " + dir + ": " + std::strerror(errno));
-}
-
 /// study.json "dicom": the source's identifiers, only for a study prepared from DICOM.
 const std::pair<const char*, std::string DicomSource::*> kDicomKeys[] = {
     {"patient_name", &DicomSource::patientName},

@@ -15,13 +15,8 @@ std::string errorOf(const std::vector<std::string>& args) {
 }
 
 const std::string kUsage =
-<<<<<<< HEAD
     "usage: wvc-prepare INPUT|dicom://AET@HOST:PORT/SERIES_UID -o STUDY_DIR [--force] "
     "[--step-mm S] [--series NUMBER|UID|DESC] [--aet WVC] [--timeout S] [--corrections FILE]";
-=======
-    "usage: wvc-prepare INPUT -o STUDY_DIR [--force] [--step-mm S] [--series NUMBER|UID|DESC] "
-    "[--corrections FILE]";
->>>>>>> main
 
 TEST(PrepareOptions, EveryOptionIsParsed) {
     const PrepareOptions o = PrepareOptions::parse(
