@@ -297,7 +297,7 @@ void writeFiles(const std::string& dir, const Study& study, bool withCt) {
         image(kPreparedLumenFile, study.preparedLumen);
     json j = infoToJson(study.info);
     json files = staging.manifest(); // sizes and CRC-32s, checked when the study is opened
-    if (!withCt) // the files a correction leaves as they are keep their entries
+    if (!withCt)                     // the files a correction leaves as they are keep their entries
         for (const char* name : {"ct.vti", kRegionsFile})
             if (isFile(join(dir, name)))
                 files[name] = StudyFileChecks::describe(join(dir, name));

@@ -3,9 +3,9 @@
 /// @brief Everything a StreamServer is started with: address, token, TLS files, the study's
 /// summary sent in Welcome, and the hard limits that keep hostile clients bounded.
 
-#include "wvc/server/ViewerBookmark.h"
 #include "wvc/server/AuthFailureThrottle.h"
 #include "wvc/server/ConnectionAdmission.h"
+#include "wvc/server/ViewerBookmark.h"
 
 #include <array>
 #include <cstdint>
