@@ -247,6 +247,6 @@ TEST_F(PrepareApp, FullDiskAndReadOnlyFolderGiveOneLineAndLeaveNoHalfStudy) {
     EXPECT_NE(line("ronew.rc"), "0");
     EXPECT_NE(line("ronew.err").find("Read-only file system"), std::string::npos)
         << line("ronew.err");
-    EXPECT_EQ(splitLines(readText(dir + "/ro.ls")).size(), 7u) << readText(dir + "/ro.ls");
+    EXPECT_EQ(splitLines(readText(dir + "/ro.ls")).size(), 8u) << readText(dir + "/ro.ls");
     EXPECT_EQ(line("ro.same"), "0") << "the earlier study.json changed";
 }

@@ -201,7 +201,9 @@ TEST(StudyFolder, RefusesMissingFiles) {
     for (const auto& name : kStudyFiles) {
         const std::string dir = writtenStudy("missing");
         ASSERT_EQ(::unlink((dir + "/" + name).c_str()), 0);
-        EXPECT_FALSE(wvc::StudyFolder::exists(dir)) << name;
+        // regions.vti is optional (studies from before it have none), so the cheap check
+        // passes; study.json lists it, so reading refuses.
+        EXPECT_EQ(wvc::StudyFolder::exists(dir), name == "regions.vti") << name;
         expectRefused(dir, name == "study.json" ? "study.json is missing" : name);
     }
 }

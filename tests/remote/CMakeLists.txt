@@ -36,7 +36,10 @@ if(TARGET wvc-server)
   wvc_add_test(NAME test_server_under_attack LABEL remote
     SOURCES test_server_under_attack.cxx HostilePeers.cxx ServerProcess.cxx
     LIBS wvc_server_test_support TIMEOUT 300)
-  set_tests_properties(test_server_under_attack PROPERTIES FIXTURES_REQUIRED small_study)
+  # It measures the good clients' frame rate with and without the attack: nothing else may
+  # run beside it on the CI's two cores.
+  set_tests_properties(test_server_under_attack PROPERTIES FIXTURES_REQUIRED small_study
+    RUN_SERIAL TRUE)
   add_dependencies(test_server_under_attack wvc-server)
 endif()
 if(TARGET wvc-server)

@@ -425,6 +425,9 @@ private slots:
         QVERIFY(codec && size);
         codec->setCurrentIndex(codec->findData("png"));
         size->setCurrentIndex(size->findData("half"));
+        // Looking along the path again (clicking a slice turned the camera to a point): the
+        // window's own frames then count towards the forward pass.
+        window_->navigation()->resetView();
         const auto framesBefore = window_->readingController()->reading()->frames();
         QCOMPARE(panel->startServing(), QString());
         QCOMPARE(QSettings().value("serve/codec").toString(), QString("png"));
