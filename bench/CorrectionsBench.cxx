@@ -2,6 +2,9 @@
 /// @brief `wvc-bench corrections [--size full|medium|small] [--seed N]`: the radiologist's
 /// correction round trip on a phantom with a stomach and kissing loops (include the dropped
 /// stomach, add a waypoint, undo), each re-run timed by stage beside the preparation itself.
+/// As in the workstation, the re-runs share a CorrectionsCache warmed when the study opens
+/// (timed on its own line): each transforms the distances only around its edit and routes
+/// only the pieces it changed. A first row without the cache shows what that saves.
 
 #include "BenchRegistry.h"
 
@@ -9,9 +12,11 @@
 #include "wvc/core/Error.h"
 #include "wvc/corrections/CorrectionHistory.h"
 #include "wvc/corrections/CorrectionsApplier.h"
+#include "wvc/corrections/CorrectionsCache.h"
 #include "wvc/phantom/Phantom.h"
 #include "wvc/study/StudyPreparation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -49,14 +54,16 @@ void printRow(const char* edit, const wvc::Study& study, const wvc::CorrectionOu
         const auto it = o.timingsS.find(k);
         return it == o.timingsS.end() ? 0.0 : it->second;
     };
-    std::printf("%-22s %7.2f %9.2f %11.2f %8.2f %8.2f %9lld %7.1f %6.3f\n", edit, at("lumen"),
-                at("distance"), at("centerline"), at("surface"), seconds, study.info.lumenVoxels,
+    std::printf("%-26s %6.2f %8.2f %5.2f %10.2f %7.2f %7.2f %5d/%-3d %9lld %7.1f %6.3f\n", edit,
+                at("lumen"), at("distance"), o.distanceShare, at("centerline"), at("surface"),
+                seconds, o.piecesReused, o.piecesReused + o.piecesRouted, study.info.lumenVoxels,
                 study.info.centerlineLengthMm, study.info.pathLumenCoverage);
 }
 
-double applyTimed(wvc::Study& study, const wvc::Corrections& c, wvc::CorrectionOutcome& o) {
+double applyTimed(wvc::Study& study, const wvc::Corrections& c, wvc::CorrectionOutcome& o,
+                  wvc::CorrectionsCache* cache) {
     const auto start = Clock::now();
-    o = wvc::CorrectionsApplier::apply(study, c);
+    o = wvc::CorrectionsApplier::apply(study, c, wvc::CorrectionsApplier::Options{}, {}, cache);
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
@@ -86,29 +93,45 @@ int runCorrectionsBench(int argc, char** argv) {
                 "(%zu regions, stomach region %d)\n",
                 wvc::phantomSizeName(a.size), d[0], d[1], d[2], a.seed, prepareS,
                 study.info.regions.size(), stomach);
-    std::printf("%-22s %7s %9s %11s %8s %8s %9s %7s %6s\n", "edit", "lumen", "distance",
-                "centerline", "surface", "total s", "lumen vx", "path mm", "reach");
+    std::printf("%-26s %6s %8s %5s %10s %7s %7s %9s %9s %7s %6s\n", "edit", "lumen", "distance",
+                "share", "centerline", "surface", "total s", "kept", "lumen vx", "path mm",
+                "reach");
     wvc::CorrectionHistory history;
     wvc::CorrectionOutcome o;
     if (stomach) {
+        // Without the cache: what every re-run cost before it, for comparison.
+        wvc::Study uncached = study;
         history.include(stomach);
-        printRow("include the stomach", study, o, applyTimed(study, history.current(), o));
+        printRow("include (no cache)", uncached, o,
+                 applyTimed(uncached, history.current(), o, nullptr));
+        history.undo();
+    }
+    wvc::CorrectionsCache cache;
+    auto warmStart = Clock::now();
+    wvc::CorrectionsApplier::warm(study, history.current(), cache,
+                                  wvc::CorrectionsApplier::Options{});
+    std::printf("%-26s %.2f s (in the background when the study opens)\n", "warm-up",
+                std::chrono::duration<double>(Clock::now() - warmStart).count());
+    double slowest = 0;
+    const auto row = [&](const char* edit) {
+        const double seconds = applyTimed(study, history.current(), o, &cache);
+        slowest = std::max(slowest, seconds);
+        printRow(edit, study, o, seconds);
+    };
+    if (stomach) {
+        history.include(stomach);
+        row("include the stomach");
     }
     // A waypoint half way along the true path (the phantom's truth).
     const auto& truth = phantom.truth.centerlineMm;
     history.addWaypoint(truth[truth.size() / 2]);
-    printRow("add a waypoint", study, o, applyTimed(study, history.current(), o));
+    row("add a waypoint");
     history.undo();
-    printRow("undo", study, o, applyTimed(study, history.current(), o));
+    row("undo");
     history.undo();
-    printRow("undo (as prepared)", study, o, applyTimed(study, history.current(), o));
-    std::printf("a correction re-runs distance field, centerline and surface: %.0f%% of the "
-                "preparation's time\n",
-                prepareS > 0 ? 100.0 *
-                                   (o.timingsS["lumen"] + o.timingsS["distance"] +
-                                    o.timingsS["centerline"] + o.timingsS["surface"]) /
-                                   prepareS
-                             : 0.0);
+    row("undo (as prepared)");
+    std::printf("slowest correction re-run: %.2f s (%.0f%% of the preparation's time)\n", slowest,
+                prepareS > 0 ? 100.0 * slowest / prepareS : 0.0);
     return 0;
 }
 

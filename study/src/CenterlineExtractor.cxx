@@ -5,6 +5,7 @@
 
 #include "MaskBytes.h"
 
+#include "CenterlineCacheEntries.h"
 #include "CenterlineGeometry.h"
 #include "CenterlineGraph.h"
 #include "JoinRouter.h"
@@ -184,15 +185,24 @@ Line chainPieces(std::vector<Line> pieces, PieceEnd start, const JoinRouter* rou
 }
 
 /// The centred path of one piece, in mm, both ends trimmed to their last touching ball.
+/// A piece routed before, identical in cells, distances and waypoints, keeps its route.
 Line piecePath(const CenterlineGraph& graph, const CenterlineGeometry& geometry,
                const std::vector<int>& nodes, double cellMm, const Progress& progress,
-               const std::vector<int>& waypoints) {
+               const std::vector<int>& waypoints, CenterlineCache* cache) {
     std::vector<int> here;
     for (int w : waypoints)
         if (std::find(nodes.begin(), nodes.end(), w) != nodes.end())
             here.push_back(w);
+    std::vector<int> route;
+    if (cache)
+        route = cache->entries().find(graph, nodes, here);
+    if (route.empty()) {
+        route = PieceRouter::route(graph, nodes, cellMm, progress, here);
+        if (cache)
+            cache->entries().keep(graph, nodes, here, route);
+    }
     Line line;
-    for (int node : PieceRouter::route(graph, nodes, cellMm, progress, here))
+    for (int node : route)
         line.push_back(geometry.toMm(graph.fullIndex(node)));
     geometry.trimStart(line);
     std::reverse(line.begin(), line.end());
@@ -213,7 +223,8 @@ bool isBlob(const Line& path, const CenterlineGeometry& geometry) {
 /// when they are tube-like); notes the ignored ones.
 std::vector<Line> piecePaths(const CenterlineGraph& graph, const CenterlineGeometry& geometry,
                              int factor, double cellMm, const Progress& progress,
-                             const std::vector<int>& waypoints, std::vector<std::string>& notes) {
+                             const std::vector<int>& waypoints, CenterlineCache* cache,
+                             std::vector<std::string>& notes) {
     const std::vector<std::vector<int>> components = graph.components(progress);
     progress("centerline", 0.2);
     std::vector<Line> pieces;
@@ -226,7 +237,7 @@ std::vector<Line> piecePaths(const CenterlineGraph& graph, const CenterlineGeome
             ignoredNodes += nodes.size();
             continue;
         }
-        Line path = piecePath(graph, geometry, nodes, cellMm, progress, waypoints);
+        Line path = piecePath(graph, geometry, nodes, cellMm, progress, waypoints, cache);
         const bool visited = std::any_of(waypoints.begin(), waypoints.end(), [&](int w) {
             return std::find(nodes.begin(), nodes.end(), w) != nodes.end();
         });
@@ -362,8 +373,12 @@ CenterlineResult CenterlineExtractor::extract(vtkImageData* lumen,
     const double cellMm = factor * std::min({spacing[0], spacing[1], spacing[2]});
     const std::vector<int> waypoints =
         waypointNodes(graph, lumen, options.waypointsMm, result.notes);
-    const std::vector<Line> pieces =
-        piecePaths(graph, geometry, factor, cellMm, progress, waypoints, result.notes);
+    if (options.cache)
+        options.cache->entries().begin();
+    const std::vector<Line> pieces = piecePaths(graph, geometry, factor, cellMm, progress,
+                                                waypoints, options.cache, result.notes);
+    if (options.cache)
+        options.cache->entries().end();
     if (pieces.empty())
         throw NoColonError("colon lumen too fragmented for a centerline: no piece has " +
                            std::to_string(kMinPieceNodes * factor * factor * factor) + " voxels");

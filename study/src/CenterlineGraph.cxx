@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <thread>
 #include <utility>
 
 namespace wvc {
@@ -33,27 +34,47 @@ CenterlineGraph::CenterlineGraph(const uint8_t* mask, const float* distanceMm,
     for (int a = 0; a < 3; ++a)
         dims_[a] = (dims[a] + factor - 1) / factor;
     nodeOfCell_.assign(size_t(dims_[0]) * dims_[1] * dims_[2], -1);
-    for (int ck = 0; ck < dims_[2]; ++ck)
-        for (int cj = 0; cj < dims_[1]; ++cj)
-            for (int ci = 0; ci < dims_[0]; ++ci) {
-                bool all = true;
-                double sum = 0;
-                int count = 0;
-                forCellVoxels(fullDims_, factor, ci, cj, ck, [&](size_t v) {
-                    all = all && mask[v] != 0;
-                    sum += distanceMm[v];
-                    ++count;
-                });
-                if (!all)
-                    continue;
-                const size_t cell = size_t(ci) + size_t(dims_[0]) * (cj + size_t(dims_[1]) * ck);
-                nodeOfCell_[cell] = int32_t(cellOfNode_.size());
-                cellOfNode_.push_back(int32_t(cell));
-                const double d = std::max(sum / count, 1e-3);
-                wallDistance_.push_back(float(d));
-                reachWeight_.push_back(float(1.0 / d));
-                centreWeight_.push_back(float(1.0 / (d * d * d)));
-            }
+    // Slabs of cell planes on every core, each listing its nodes; numbered in grid order.
+    const int threads = int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+    std::vector<std::vector<std::pair<int32_t, double>>> slabs(static_cast<size_t>(threads));
+    const auto scan = [&](int slab) {
+        for (int ck = slab * dims_[2] / threads; ck < (slab + 1) * dims_[2] / threads; ++ck)
+            for (int cj = 0; cj < dims_[1]; ++cj)
+                for (int ci = 0; ci < dims_[0]; ++ci) {
+                    const size_t corner =
+                        size_t(ci) * factor +
+                        size_t(fullDims_[0]) *
+                            (size_t(cj) * factor + size_t(fullDims_[1]) * ck * factor);
+                    if (!mask[corner])
+                        continue; // most cells: not lumen
+                    bool all = true;
+                    double sum = 0;
+                    int count = 0;
+                    forCellVoxels(fullDims_, factor, ci, cj, ck, [&](size_t v) {
+                        all = all && mask[v] != 0;
+                        sum += distanceMm[v];
+                        ++count;
+                    });
+                    if (all)
+                        slabs[size_t(slab)].push_back(
+                            {int32_t(ci + dims_[0] * (cj + dims_[1] * ck)),
+                             std::max(sum / count, 1e-3)});
+                }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t)
+        pool.emplace_back(scan, t);
+    scan(0);
+    for (std::thread& t : pool)
+        t.join();
+    for (const auto& slab : slabs)
+        for (const auto& [cell, d] : slab) {
+            nodeOfCell_[size_t(cell)] = int32_t(cellOfNode_.size());
+            cellOfNode_.push_back(cell);
+            wallDistance_.push_back(float(d));
+            reachWeight_.push_back(float(1.0 / d));
+            centreWeight_.push_back(float(1.0 / (d * d * d)));
+        }
     int n = 0;
     for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)

@@ -61,6 +61,11 @@ public:
     /// The node's grid cell coordinates (cells of `factor` voxels).
     std::array<int, 3> nodeCoords(int node) const { return cellCoords(cellOfNode_[size_t(node)]); }
     int factor() const { return factor_; }
+    /// The grid cell of a node, and the node of a grid cell (-1 where it is not lumen).
+    std::int32_t cellOf(int node) const { return cellOfNode_[size_t(node)]; }
+    int nodeOfCell(std::int32_t cell) const { return nodeOfCell_[size_t(cell)]; }
+    const std::array<int, 3>& fullDims() const { return fullDims_; }
+    const std::array<double, 3>& spacing() const { return spacing_; }
     /// Edge of a graph cell in mm (the factor times the smallest voxel spacing).
     double cellMm() const { return factor_ * std::min({spacing_[0], spacing_[1], spacing_[2]}); }
 

@@ -6,6 +6,7 @@
 #include "wvc/core/Error.h"
 #include "wvc/corrections/CorrectionHistory.h"
 #include "wvc/corrections/CorrectionsApplier.h"
+#include "wvc/corrections/CorrectionsCache.h"
 #include "wvc/phantom/Phantom.h"
 #include "wvc/study/StudyFolder.h"
 #include "wvc/study/StudyPreparation.h"
@@ -168,6 +169,58 @@ TEST(CorrectionsApplier, IncludeTheDroppedStomachAddAWaypointAndUndo) {
     EXPECT_FALSE(study.preparedLumen);
     EXPECT_EQ(study.path.size(), prepared.path.size());
     EXPECT_FALSE(wvc::StudyRegions::find(study.info, stomach)->kept);
+}
+
+/// The study facts a re-run makes, compared in full.
+void expectSameStudy(const wvc::Study& a, const wvc::Study& b, const char* step) {
+    SCOPED_TRACE(step);
+    EXPECT_TRUE(sameMask(a.lumen, b.lumen));
+    EXPECT_TRUE(sameMask(a.distance, b.distance)) << "the distance field, exactly";
+    ASSERT_EQ(a.path.size(), b.path.size());
+    for (size_t n = 0; n < a.path.size(); ++n)
+        for (int c = 0; c < 3; ++c)
+            ASSERT_DOUBLE_EQ(a.path[n].xyzMm[size_t(c)], b.path[n].xyzMm[size_t(c)]);
+    EXPECT_EQ(a.surface->GetNumberOfPoints(), b.surface->GetNumberOfPoints());
+    EXPECT_EQ(a.info.lumenVoxels, b.info.lumenVoxels);
+    EXPECT_EQ(a.info.notes, b.info.notes);
+    for (size_t n = 0; n < a.info.regions.size(); ++n)
+        EXPECT_EQ(a.info.regions[n].kept, b.info.regions[n].kept);
+}
+
+TEST(CorrectionsApplier, ACacheChangesNothingButTheWork) {
+    const wvc::Study& prepared = preparedWithStomach();
+    const int stomach = stomachRegion(prepared);
+    ASSERT_GT(stomach, 0);
+    wvc::Study cached = prepared, whole = prepared;
+    wvc::CorrectionsCache cache;
+    const wvc::CorrectionsApplier::Options options;
+    wvc::CorrectionsApplier::warm(cached, wvc::Corrections{}, cache, options);
+    EXPECT_TRUE(cache.warmed());
+    wvc::CorrectionHistory history;
+    const auto step = [&](const char* what) {
+        const wvc::CorrectionOutcome o =
+            wvc::CorrectionsApplier::apply(cached, history.current(), options, {}, &cache);
+        wvc::CorrectionsApplier::apply(whole, history.current());
+        expectSameStudy(cached, whole, what);
+        return o;
+    };
+    history.include(stomach);
+    wvc::CorrectionOutcome o = step("include the stomach");
+    EXPECT_TRUE(o.lumenChanged);
+    EXPECT_GT(o.distanceShare, 0.0);
+    EXPECT_LT(o.distanceShare, 1.0) << "distances transformed again around the stomach only";
+    EXPECT_GE(o.piecesReused, 1) << "the colon's route is kept";
+    history.addWaypoint(wvc::StudyRegions::find(prepared.info, stomach)->centreMm);
+    o = step("add a waypoint in it");
+    EXPECT_FALSE(o.lumenChanged) << "a waypoint leaves the lumen as it was";
+    EXPECT_EQ(o.distanceShare, 0.0);
+    EXPECT_GE(o.piecesRouted, 1) << "the piece with the waypoint is routed again";
+    history.undo();
+    step("undo the waypoint");
+    history.undo();
+    o = step("undo the stomach");
+    EXPECT_TRUE(o.lumenChanged);
+    EXPECT_LT(o.distanceShare, 1.0);
 }
 
 TEST(CorrectionsApplier, RefusesARegionTheStudyDoesNotHave) {

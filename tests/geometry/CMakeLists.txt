@@ -12,3 +12,5 @@ if(TARGET wvc_phantom)
     SOURCES test_centerline_phantom.cxx
     LIBS wvc_study wvc_phantom VTK::IOLegacy nlohmann_json::nlohmann_json GTest::gtest_main)
 endif()
+wvc_add_test(NAME test_distance_field_update LABEL unit TIMEOUT 60
+  SOURCES test_distance_field_update.cxx LIBS wvc_study GTest::gtest_main)

@@ -22,6 +22,7 @@ CorrectionsController::CorrectionsController(QObject* parent) : QObject(parent) 
 
 CorrectionsController::~CorrectionsController() {
     watcher_.waitForFinished();
+    warming_.waitForFinished();
 }
 
 void CorrectionsController::setStudy(std::shared_ptr<const Study> study, const QString& folder) {
@@ -40,6 +41,16 @@ void CorrectionsController::setStudy(std::shared_ptr<const Study> study, const Q
     }
     history_ = CorrectionHistory(start);
     emit historyChanged();
+    // The first re-run waits for the warm-up (the cache takes turns); a warm-up that fails
+    // leaves the cache empty, and that re-run then computes everything.
+    cache_ = std::make_shared<CorrectionsCache>();
+    if (study_ && study_->lumen && study_->ct)
+        warming_ = QtConcurrent::run([cache = cache_, base = study_, c = history_.current()] {
+            try {
+                CorrectionsApplier::warm(*base, c, *cache, CorrectionsApplier::Options{});
+            } catch (const std::exception&) {
+            }
+        });
 }
 
 void CorrectionsController::setMode(Mode mode) {
@@ -123,18 +134,19 @@ void CorrectionsController::startRerun() {
     if (!study_)
         return;
     pending_ = false;
-    watcher_.setFuture(QtConcurrent::run(
-        [this, base = study_, c = history_.current(), f = folder_] { return rerun(base, c, f); }));
+    watcher_.setFuture(QtConcurrent::run([this, base = study_, c = history_.current(), f = folder_,
+                                          cache = cache_] { return rerun(base, c, f, cache); }));
 }
 
-CorrectionsController::Outcome CorrectionsController::rerun(std::shared_ptr<const Study> base,
-                                                            Corrections corrections,
-                                                            QString folder) {
+CorrectionsController::Outcome
+CorrectionsController::rerun(std::shared_ptr<const Study> base, Corrections corrections,
+                             QString folder, std::shared_ptr<CorrectionsCache> cache) {
     Outcome out;
     try {
         auto next = std::make_shared<Study>(*base); // volumes shared; the applier replaces them
         const auto start = std::chrono::steady_clock::now();
-        CorrectionsApplier::apply(*next, corrections);
+        CorrectionsApplier::apply(*next, corrections, CorrectionsApplier::Options{}, {},
+                                  cache.get());
         out.seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!folder.isEmpty()) {

@@ -5,6 +5,7 @@
 
 #include "wvc/core/Progress.h"
 #include "wvc/corrections/Corrections.h"
+#include "wvc/corrections/CorrectionsCache.h"
 #include "wvc/study/Study.h"
 
 #include <map>
@@ -15,10 +16,16 @@ namespace wvc {
 
 /// @brief What applying corrections did.
 struct CorrectionOutcome {
-    long long voxelsAdded = 0;              ///< lumen voxels the included regions added
-    long long voxelsRemoved = 0;            ///< lumen voxels the excluded regions took away
-    std::map<std::string, double> timingsS; ///< lumen, distance, centerline, surface
-    std::vector<std::string> notes;         ///< one per correction, as in study.json
+    long long voxelsAdded = 0;   ///< lumen voxels the included regions added
+    long long voxelsRemoved = 0; ///< lumen voxels the excluded regions took away
+    /// lumen, distance, centerline, surface (the surface is made on a thread of its own
+    /// while the centerline is routed; 0 when the lumen did not change)
+    std::map<std::string, double> timingsS;
+    bool lumenChanged = false;      ///< the lumen differs from the one the run before ended with
+    double distanceShare = 0.0;     ///< share of the volume whose distances were transformed again
+    int piecesReused = 0;           ///< lumen pieces whose route was kept from the run before
+    int piecesRouted = 0;           ///< lumen pieces routed again
+    std::vector<std::string> notes; ///< one per correction, as in study.json
 };
 
 /// @brief Recomputes a study from its prepared lumen and a set of corrections.
@@ -31,6 +38,11 @@ struct CorrectionOutcome {
 /// the rectum end kept where it was) and the surface are computed again. The corrections'
 /// notes replace those of earlier corrections and of the earlier centerline in
 /// StudyInfo::notes. Empty corrections give back the prepared study.
+///
+/// With a CorrectionsCache, a re-run starts from what the run before (or warm()) left: only
+/// the distances around the voxels that changed are transformed again (exactly; the result
+/// is the same as a whole transform), the surface is made again only when the lumen
+/// changed, and only the lumen pieces that changed are routed again.
 class CorrectionsApplier {
 public:
     /// @brief Settings (the preparation's defaults).
@@ -46,7 +58,13 @@ public:
     /// regions, given include/exclude ids), NoColonError when nothing is left for a
     /// centerline, CancelledError when cancelled.
     static CorrectionOutcome apply(Study& study, const Corrections& corrections,
-                                   const Options& options, const Progress& progress = {});
+                                   const Options& options, const Progress& progress = {},
+                                   CorrectionsCache* cache = nullptr);
+    /// Fills `cache` for the study as it stands, `applied` being the corrections it was made
+    /// with: its lumen's exact distances and its pieces' routes. A workstation does this in the
+    /// background when a study opens, so that the first correction is as quick as the rest.
+    static void warm(const Study& study, const Corrections& applied, CorrectionsCache& cache,
+                     const Options& options, const Progress& progress = {});
     static CorrectionOutcome apply(Study& study, const Corrections& corrections) {
         return apply(study, corrections, Options{});
     }

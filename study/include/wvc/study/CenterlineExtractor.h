@@ -3,6 +3,7 @@
 /// @brief The rectum-to-cecum centerline through a lumen mask: the camera positions.
 
 #include "wvc/core/Progress.h"
+#include "wvc/study/CenterlineCache.h"
 #include "wvc/study/Study.h"
 
 #include <vtkImageData.h>
@@ -64,6 +65,9 @@ public:
         /// Points the path must pass through (the radiologist's waypoints; mm, the lumen
         /// grid's world: origin + index * spacing). One outside the lumen is noted, not used.
         std::vector<std::array<double, 3>> waypointsMm;
+        /// Routes kept from an earlier extraction over the same grid (a correction's re-run):
+        /// pieces found identical there are not routed again. Null: none kept.
+        CenterlineCache* cache = nullptr;
     };
 
     /// lumen: mask (non-zero = lumen); distanceMm: DistanceField::computeMm of it; axesLps:

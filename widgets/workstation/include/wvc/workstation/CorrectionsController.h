@@ -5,6 +5,7 @@
 /// background, saved to the study folder.
 
 #include "wvc/corrections/CorrectionHistory.h"
+#include "wvc/corrections/CorrectionsCache.h"
 #include "wvc/study/Study.h"
 
 #include <QFutureWatcher>
@@ -20,7 +21,9 @@ namespace wvc {
 /// @brief Owns the CorrectionHistory of the open study. Each edit re-applies the whole
 /// corrections to a copy of the study on a worker thread (CorrectionsApplier), writes the
 /// changed files and corrections.json (StudyFolder::writeCorrected, atomically), then
-/// emits corrected() on the UI thread. Edits made meanwhile are applied after it.
+/// emits corrected() on the UI thread. Edits made meanwhile are applied after it. When a
+/// study opens, a CorrectionsCache is warmed for it in the background, so that every re-run
+/// (the first too) transforms distances only around its edit and routes only what changed.
 class CorrectionsController : public QObject {
     Q_OBJECT
 public:
@@ -67,7 +70,8 @@ private:
     void edited();
     void startRerun();
     void finish();
-    Outcome rerun(std::shared_ptr<const Study> base, Corrections corrections, QString folder);
+    Outcome rerun(std::shared_ptr<const Study> base, Corrections corrections, QString folder,
+                  std::shared_ptr<CorrectionsCache> cache);
 
     std::shared_ptr<const Study> study_;
     QString folder_;
@@ -75,6 +79,8 @@ private:
     Mode mode_ = Mode::Navigate;
     bool pending_ = false;
     QFutureWatcher<Outcome> watcher_;
+    std::shared_ptr<CorrectionsCache> cache_; ///< of the open study
+    QFuture<void> warming_;                   ///< the cache's warm-up
 };
 
 } // namespace wvc

@@ -1,0 +1,34 @@
+#pragma once
+/// @file CorrectionsCacheState.h
+/// @brief Private to CorrectionsApplier: the contents of a CorrectionsCache.
+
+#include "wvc/corrections/CorrectionsCache.h"
+#include "wvc/study/CenterlineCache.h"
+#include "wvc/study/DistanceField.h"
+
+#include <vtkImageData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <mutex>
+#include <vector>
+
+namespace wvc {
+
+/// @brief The lumen the cache is of, its fields and surface, and the piece routes.
+struct CorrectionsCache::State {
+    std::mutex turn;                      ///< one re-run or warm-up at a time
+    vtkSmartPointer<vtkImageData> lumen;  ///< the lumen the fields and surface are of
+    DistanceField::Fields fields;         ///< its exact distances (bytes and mm)
+    vtkSmartPointer<vtkPolyData> surface; ///< its surface
+    CenterlineCache centerline;           ///< piece routes of the last centerline
+    /// The last lumen edited from a prepared one, and what it was edited with: the same
+    /// regions included and excluded from the same prepared lumen give the same lumen.
+    vtkSmartPointer<vtkImageData> edited, editedFrom;
+    std::vector<int> editedInclude, editedExclude;
+    int editedGrowVoxels = 0;
+    double editedBoundaryHu = 0, editedGasHu = 0;
+    long long editedAdded = 0, editedRemoved = 0; ///< what that edit added and took away
+};
+
+} // namespace wvc
