@@ -24,13 +24,14 @@ public:
     void apply(const std::vector<std::uint8_t>& what, CorrectionOutcome& outcome);
 
 private:
-    /// Volume of the grid.
-    std::size_t voxels() const { return std::size_t(n_[0]) * n_[1] * n_[2]; }
+    /// Calls fn(voxel, index in the box, coordinates in the box) over the box.
+    template <class Fn> void forBox(Fn fn) const;
     /// One layer of growth and shedding inside the box.
     void growStep(std::vector<std::uint8_t>& mark, CorrectionOutcome& outcome);
 
     int n_[3] = {0, 0, 0};
     int lo_[3] = {0, 0, 0}, hi_[3] = {-1, -1, -1}; ///< the corrected regions' box, grown
+    int box_[3] = {0, 0, 0};                       ///< its size
     CorrectionsApplier::Options o_;
     std::uint8_t* mask_ = nullptr;
     const std::int16_t* hu_ = nullptr;
