@@ -1,5 +1,6 @@
 #include "ReviewFlight.h"
 
+#include "wvc/reading/UnseenWallSweep.h"
 #include "wvc/rendering/OverviewScene.h"
 
 #include <cstdio>
@@ -7,13 +8,17 @@
 namespace wvc {
 
 namespace {
-/// After the listed regions, the missed-region pass turns to thinner unseen patches down to
-/// this smallest diameter (a small polyp, or a larger one seen edge-on, may still hide there).
-constexpr double kThinPatchMm = 2.0;
-
+/// The sweep over the rest of the unseen wall reports its progress every this many frames.
+constexpr int kSweepLogFrames = 50;
 std::string percent(double fraction) {
     char text[32];
     std::snprintf(text, sizeof text, "%.2f %%", 100.0 * fraction);
+    return text;
+}
+
+std::string area(double mm2) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.0f mm2", mm2);
     return text;
 }
 } // namespace
@@ -58,24 +63,33 @@ int ReviewFlight::flyMissedRegions(int frameBudget) {
     return frames;
 }
 
-int ReviewFlight::flyThinPatches(int frameBudget) {
+int ReviewFlight::flySweep(int frameBudget, ReviewResult& result,
+                           const std::function<void(const std::string&)>& log) {
+    std::vector<glm::dvec3> cameras;
+    for (const CenterlinePoint& p : study_.path)
+        cameras.emplace_back(p.xyzMm[0], p.xyzMm[1], p.xyzMm[2]);
+    const WallViewPlanner planner(reading_.elements(), std::move(cameras), centerlineStops(study_),
+                                  reading_.rules(), options_.fovDeg);
+    UnseenWallSweep sweep(planner, reading_.marksNow());
+    result.outOfViewMm2 = sweep.outOfViewMm2();
     NavigationState state;
     state.viewAngleDeg = options_.fovDeg;
     int frames = 0;
     while (frames < frameBudget) {
-        std::optional<NavigationState> view;
-        for (const MissedRegion& r : reading_.findRegions(kThinPatchMm)) {
-            if (r.reviewedFraction >= 0.5)
-                continue;
-            reading_.markReviewed(r); // offered once, like a listed region
-            if ((view = source_.regionView(state, r)))
-                break;
-        }
+        const PlannedView planned = sweep.next(reading_.marksNow());
+        MissedRegion target;
+        target.cameraIndex = planned.cameraIndex;
+        target.aimMm = planned.aimMm;
+        const std::optional<NavigationState> view = source_.regionView(state, target);
         if (!view)
             break;
         state = *view;
         render(state);
         ++frames;
+        sweep.shown(planned, reading_.marksNow());
+        if (frames % kSweepLogFrames == 0)
+            log("  the rest of the unseen wall: " + std::to_string(frames) + " frames, " +
+                percent(reading_.coverage().seen) + " seen");
     }
     return frames;
 }
@@ -96,19 +110,23 @@ ReviewResult ReviewFlight::fly(const std::function<void(const std::string&)>& lo
     r.patches = *reading_.missedRegions();
     log(std::to_string(r.patches.size()) + " missed regions of 5 mm or more");
     if (options_.missed) {
-        // The listed regions, each once; then thinner patches while the frames stay within
-        // a fifth of the passes'.
+        // The listed regions, each once; then the rest of the unseen wall, whatever its
+        // patches' size, while the frames stay within a fifth of the passes'.
         const int passes = r.forwardFrames + r.backwardFrames;
         r.missedFrames = flyMissedRegions(std::max(1, passes));
-        r.thinFrames = flyThinPatches(passes / 5 - r.missedFrames);
-        r.missedFrames += r.thinFrames;
+        log("listed missed regions: " + std::to_string(r.missedFrames) + " frames, " +
+            percent(reading_.coverage().seen) + " seen");
+        r.sweepFrames = flySweep(passes / 5 - r.missedFrames, r, log);
+        r.missedFrames += r.sweepFrames;
         r.seenAfterMissed = reading_.coverage().seen;
         for (const MissedRegion& p : r.patches)
             r.patchSeenAfterMissed.push_back(reading_.seenFraction(p));
         log("missed-region pass: " + std::to_string(r.missedFrames) + " frames (" +
-            std::to_string(r.thinFrames) + " at thinner patches), " + percent(*r.seenAfterMissed) +
-            " seen, " + std::to_string(reading_.missedRegions()->size()) +
-            " missed regions of 5 mm or more left");
+            std::to_string(r.sweepFrames) + " at the rest of the unseen wall), " +
+            percent(*r.seenAfterMissed) + " seen, " +
+            std::to_string(reading_.missedRegions()->size()) +
+            " missed regions of 5 mm or more left; " + area(r.outOfViewMm2) +
+            " of the wall unseen after the listed regions is in view from no stop");
     }
     return r;
 }

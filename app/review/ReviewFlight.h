@@ -22,7 +22,9 @@ struct ReviewResult {
     std::optional<double> seenBoth;        ///< after the backward pass too
     std::optional<double> seenAfterMissed; ///< after the missed-region pass
     int forwardFrames = 0, backwardFrames = 0, missedFrames = 0;
-    int thinFrames = 0; ///< of missedFrames, those aimed at patches under 5 mm thick
+    int sweepFrames = 0; ///< of missedFrames, those of the sweep over the rest (UnseenWallSweep)
+    /// Unseen after the listed regions and predicted in view from no stop (mm^2).
+    double outOfViewMm2 = 0.0;
     /// The listed missed regions (smallest diameter >= 5 mm) before the missed-region pass.
     std::vector<MissedRegion> patches;
     /// Per patch, the share of it seen after the missed-region pass (with --missed).
@@ -44,7 +46,9 @@ public:
 private:
     int flyPass(int direction);
     int flyMissedRegions(int frameBudget);
-    int flyThinPatches(int frameBudget);
+    /// Views of the rest of the unseen wall (UnseenWallSweep) within `frameBudget` frames.
+    int flySweep(int frameBudget, ReviewResult& result,
+                 const std::function<void(const std::string&)>& log);
     void render(const NavigationState& state);
 
     const Study& study_;

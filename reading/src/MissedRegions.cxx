@@ -68,6 +68,7 @@ std::vector<MissedRegion> MissedRegionFinder::find(const SeenMarks& marks,
             region.maxDiameterMm = std::max(region.maxDiameterMm, region.minDiameterMm);
             if (region.minDiameterMm >= minDiameterMm) {
                 region.cameraIndex = viewpoint(region.centerMm);
+                region.aimMm = region.centerMm;
                 regions.push_back(std::move(region));
             }
         }

@@ -66,6 +66,8 @@ StudyReading::StudyReading(const Study& study, std::string folder, ViewingRules 
       elements_(std::make_unique<SurfaceElements>(lumenGridOf(study))),
       finder_(std::make_unique<MissedRegionFinder>(*elements_, cameraPositions(study),
                                                    centerlineStops(study))),
+      planner_(std::make_unique<WallViewPlanner>(*elements_, cameraPositions(study),
+                                                 centerlineStops(study), rules)),
       marks_(*elements_), lastSave_(std::chrono::steady_clock::now()) {
     startNew();
     if (!folder_.empty())
@@ -151,9 +153,24 @@ std::optional<MissedRegion> StudyReading::takeNextMissedRegion() {
     for (const MissedRegion& r : *regions)
         if (r.reviewedFraction < 0.5) {
             markReviewed(r);
-            return r;
+            return aimed(r);
         }
     return std::nullopt;
+}
+
+MissedRegion StudyReading::aimed(MissedRegion region) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const PlannedView view = planner_->bestView(region.elements, marks_);
+    if (view.cameraIndex >= 0) {
+        region.cameraIndex = view.cameraIndex;
+        region.aimMm = view.aimMm;
+    }
+    return region;
+}
+
+SeenMarks StudyReading::marksNow() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return marks_;
 }
 
 void StudyReading::markReviewed(const MissedRegion& region) {

@@ -29,6 +29,8 @@ std::uint64_t fnv(std::uint64_t h, std::uint64_t value) {
 /// reaches opacity 0.5 far along the wall).
 constexpr double kMarchStepVoxels = 0.34;
 constexpr int kMarchSteps = 18;
+/// Halvings of the last march step to find where the ray enters the wall (1/24 voxel).
+constexpr int kCrossingBisections = 3;
 
 } // namespace
 
@@ -204,14 +206,18 @@ int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& ray
                                   static_cast<int>(std::lround(p.z))};
     };
     std::array<int, 3> v = rounded(q);
+    // `inLumen` and `inWall` bracket the point where the ray enters the mask's wall.
+    glm::dvec3 inLumen = q, inWall = q;
     bool found = false;
     if (grid_.lumen(v[0], v[1], v[2])) { // forward to the last lumen voxel before the wall
         for (int n = 0; n < kMarchSteps; ++n) {
+            inLumen = q;
             q += step;
             const auto w = rounded(q);
             if (!grid_.inside(w[0], w[1], w[2]))
                 break;
             if (!grid_.voxels[grid_.linear(w[0], w[1], w[2])]) {
+                inWall = q;
                 found = true;
                 break;
             }
@@ -219,16 +225,26 @@ int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& ray
         }
     } else { // back towards the eye to the first lumen voxel
         for (int n = 0; n < kMarchSteps && !found; ++n) {
+            inWall = q;
             q -= step;
             const auto w = rounded(q);
             if (grid_.lumen(w[0], w[1], w[2])) {
                 v = w;
+                inLumen = q;
                 found = true;
             }
         }
     }
     if (!found)
         return -1;
+    // The wall point: where the ray enters the mask's wall (the surface whose area the
+    // elements carry), not the rendered hit, which may lie a fraction of a voxel off it.
+    for (int n = 0; n < kCrossingBisections; ++n) {
+        const glm::dvec3 mid = 0.5 * (inLumen + inWall);
+        const auto w = rounded(mid);
+        (grid_.lumen(w[0], w[1], w[2]) ? inLumen : inWall) = mid;
+    }
+    const glm::dvec3 wallMm = origin + 0.5 * (inLumen + inWall) * spacing;
     int e = find(v[0], v[1], v[2]);
     if (e < 0) {
         static const int face[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
@@ -236,7 +252,7 @@ int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& ray
         double bestD = std::numeric_limits<double>::max();
         for (const auto& f : face) {
             const int c = find(v[0] + f[0], v[1] + f[1], v[2] + f[2]);
-            const double dist = c < 0 ? bestD : glm::distance(positionMm(c), hitMm);
+            const double dist = c < 0 ? bestD : glm::distance(positionMm(c), wallMm);
             if (dist < bestD) {
                 bestD = dist;
                 e = c;
@@ -245,7 +261,7 @@ int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& ray
         if (e < 0)
             return -1;
     }
-    return nearestAlongWall(e, hitMm, rayDir);
+    return nearestAlongWall(e, wallMm, rayDir);
 }
 
 int SurfaceElements::nearestAlongWall(int e, const glm::dvec3& hitMm, const glm::dvec3& ray) const {

@@ -108,7 +108,7 @@ std::optional<NavigationState> StudyFrameSource::regionView(const NavigationStat
                                                             const MissedRegion& region) const {
     if (region.cameraIndex < 0)
         return std::nullopt;
-    return camera_.aimAt(from, region.cameraIndex, region.centerMm);
+    return camera_.aimAt(from, region.cameraIndex, region.aimMm);
 }
 
 void StudyFrameSource::setSkipping(bool on) {

@@ -5,6 +5,7 @@ if(NOT TARGET wvc_reading)
 endif()
 wvc_add_test(NAME test_reading LABEL unit TIMEOUT 120
   SOURCES test_surface_elements.cxx test_missed_regions.cxx test_reading_files.cxx
+    test_wall_view_planner.cxx
     ReadingTestMasks.cxx
   LIBS wvc_reading GTest::gtest_main)
 target_include_directories(test_reading PRIVATE ${PROJECT_SOURCE_DIR}/reading/src)

@@ -96,7 +96,7 @@ TEST(ReadingKissing, TheSkippedLoopIsReportedAndNextMissedLooksIntoIt) {
     ASSERT_GT(loopArea(*next, e), 0.99 * skippedWall);
     const double seenBefore = reading.seenFraction(*next);
     const NavigationState aimed =
-        view.scene.aimAt(NavigationState{}, next->cameraIndex, next->centerMm);
+        view.scene.aimAt(NavigationState{}, next->cameraIndex, next->aimMm);
     view.show(aimed, reading);
     // The camera stands where the path passes the loop's mouth and looks up into it.
     const auto& at = study.path[static_cast<std::size_t>(aimed.cameraIndex)].xyzMm;

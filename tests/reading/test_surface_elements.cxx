@@ -82,6 +82,38 @@ TEST(SurfaceElements, AHitIsCreditedToTheLumenVoxelInFrontOfIt) {
     EXPECT_EQ(e.elementAtHit({10, 10, 10}, ray), -1); // deep in the lumen: no wall there
 }
 
+TEST(SurfaceElements, EveryElementOfATerracedFloorIsCreditedWhenTheRenderedWallLiesDeeper) {
+    // A gently sloping floor on 0.7 x 0.7 x 1 mm voxels: a staircase of 1 mm terraces. The
+    // rendered wall (the CT's opacity 0.5) may lie a fraction of a voxel beyond the mask's
+    // boundary (0.3 mm on the phantom); a hit there is credited where the ray entered the
+    // mask's wall, so the voxel at each terrace's edge gets the hits on its own share of the
+    // wall instead of the voxel of the terrace below.
+    auto floorZ = [](double y) { return 5.0 + 0.1 * y; };
+    const auto mask = test::makeMask({30, 60, 20}, {0.7, 0.7, 1.0}, {0, 0, 0},
+                                     [&](double, double y, double z) { return z > floorZ(y); });
+    const SurfaceElements e(gridOf(mask));
+    const glm::dvec3 ray = glm::normalize(glm::dvec3(0.0, 0.5, -1.0));
+    std::vector<bool> credited(static_cast<std::size_t>(e.count()), false);
+    for (double x = 4.0; x <= 17.0; x += 0.1)
+        for (double y = 6.0; y <= 36.0; y += 0.1) {
+            const glm::dvec3 wall(x, y, floorZ(y));
+            const int hit = e.elementAtHit(wall + 0.35 * ray, ray);
+            if (hit >= 0)
+                credited[static_cast<std::size_t>(hit)] = true;
+        }
+    int floor = 0, missed = 0;
+    for (int i = 0; i < e.count(); ++i) {
+        const glm::dvec3 p = e.positionMm(i);
+        if (p.x < 6.0 || p.x > 15.0 || p.y < 10.0 || p.y > 30.0)
+            continue;
+        ++floor;
+        if (!credited[static_cast<std::size_t>(i)])
+            ++missed;
+    }
+    ASSERT_GT(floor, 200);
+    EXPECT_EQ(missed, 0) << "of " << floor << " floor elements";
+}
+
 TEST(SurfaceElements, SignatureNumberingAndNeighbours) {
     auto inside = [](double x, double y, double z) {
         return (x - 10) * (x - 10) + (y - 10) * (y - 10) + (z - 10) * (z - 10) < 49;

@@ -291,23 +291,26 @@ private slots:
         const MissedRegion& target = regions.front(); // the largest, not shown yet
         QVERIFY(target.reviewedFraction < 0.5);
         const double seenBefore = reading->seenFraction(target);
+        // The view planned for it: the stop that shows the most of it, facing that part.
+        const MissedRegion planned = reading->aimed(target);
+        QVERIFY(planned.cameraIndex >= 0);
         auto* next = window_->findChild<QAction*>("nextMissedRegion");
         QVERIFY(next && next->isEnabled());
         QCOMPARE(next->shortcut(), QKeySequence(Qt::Key_N));
         next->trigger();
         const NavigationState s = window_->navigation()->state();
-        QCOMPARE(s.cameraIndex, target.cameraIndex);
-        // The endoscopic camera looks at the region's centre (unless the pitch limit held it).
+        QCOMPARE(s.cameraIndex, planned.cameraIndex);
+        // The endoscopic camera looks at the planned aim (unless the pitch limit held it).
         vtkCamera* cam = window_->views()->endoscopic().renderer()->GetActiveCamera();
         double pos[3], dop[3];
         cam->GetPosition(pos);
         cam->GetDirectionOfProjection(dop);
         const glm::dvec3 toCentre =
-            glm::normalize(target.centerMm - glm::dvec3(pos[0], pos[1], pos[2]));
+            glm::normalize(planned.aimMm - glm::dvec3(pos[0], pos[1], pos[2]));
         const double angle = glm::degrees(std::acos(std::clamp(
             glm::dot(toCentre, glm::normalize(glm::dvec3(dop[0], dop[1], dop[2]))), -1.0, 1.0)));
         if (std::abs(s.pitchDeg) < kMaxPitchDeg)
-            QVERIFY2(angle < 1.0, qPrintable(QString("%1 degrees off the centre").arg(angle)));
+            QVERIFY2(angle < 1.0, qPrintable(QString("%1 degrees off the aim").arg(angle)));
         // Showing it marked what the view reached of it, and it is not offered again.
         QVERIFY(reading->seenFraction(target) > seenBefore);
         QVERIFY(window_->statusBar()->currentMessage().startsWith("Missed region of"));

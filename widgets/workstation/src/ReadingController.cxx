@@ -104,9 +104,11 @@ std::optional<MissedRegion> ReadingController::nextMissedRegion() {
 
 NavigationState ReadingController::lookAt(const MissedRegion& region, const NavigationState& from,
                                           const EndoscopicScene& scene) {
-    if (reading_)
-        reading_->markReviewed(region);
-    return region.cameraIndex < 0 ? from : scene.aimAt(from, region.cameraIndex, region.centerMm);
+    if (!reading_)
+        return region.cameraIndex < 0 ? from : scene.aimAt(from, region.cameraIndex, region.aimMm);
+    reading_->markReviewed(region);
+    const MissedRegion view = reading_->aimed(region);
+    return view.cameraIndex < 0 ? from : scene.aimAt(from, view.cameraIndex, view.aimMm);
 }
 
 QString ReadingController::coverageText() const {

@@ -85,7 +85,7 @@ void WorkstationWindow::lookAtRegion(const MissedRegion& region) {
                                  .arg(region.areaMm2, 0, 'f', 0)
                                  .arg(region.minDiameterMm, 0, 'f', 1)
                                  .arg(region.maxDiameterMm, 0, 'f', 1)
-                                 .arg(region.cameraIndex),
+                                 .arg(navigation_->state().cameraIndex),
                              8000);
     updateReadingViews();
 }

@@ -29,6 +29,9 @@ struct MissedRegion {
     /// The nearest fly-through stop from which a straight line through the lumen reaches
     /// the centre (the nearest stop when none does), -1 without cameras.
     int cameraIndex = -1;
+    /// The point to face from cameraIndex: the centre, unless a view was planned for the
+    /// region (StudyReading::aimed).
+    glm::dvec3 aimMm{0.0};
     double reviewedFraction = 0.0; ///< area share already aimed at by "next missed region"
     std::vector<int> elements;     ///< the patch's surface elements
 };

@@ -10,6 +10,7 @@
 #include "wvc/reading/SurfaceElements.h"
 #include "wvc/reading/ViewMarker.h"
 #include "wvc/reading/ViewingRules.h"
+#include "wvc/reading/WallViewPlanner.h"
 #include "wvc/study/Study.h"
 
 #include <chrono>
@@ -60,8 +61,16 @@ public:
     /// Unseen patches with a smallest diameter of at least `minDiameterMm` (not cached).
     std::vector<MissedRegion> findRegions(double minDiameterMm) const;
     /// The largest listed region less than half looked at, marked looked at (kReviewed) from
-    /// now on; nothing when none is left.
+    /// now on, aimed(); nothing when none is left.
     std::optional<MissedRegion> takeNextMissedRegion();
+    /// `region` with the view that shows the most of its unseen wall (WallViewPlanner): the
+    /// stop as cameraIndex and the point to face as aimMm; unchanged when no stop has any of
+    /// it in view.
+    MissedRegion aimed(MissedRegion region) const;
+    /// Predicts views of the wall (the study's stops, these rules, a 70 degree view).
+    const WallViewPlanner& planner() const { return *planner_; }
+    /// A copy of the marks as they are now.
+    SeenMarks marksNow() const;
     /// Marks a region looked at (a click on it in the list).
     void markReviewed(const MissedRegion& region);
     /// Share of a region's area seen now.
@@ -93,6 +102,7 @@ private:
     ViewingRules rules_;
     std::unique_ptr<SurfaceElements> elements_;
     std::unique_ptr<MissedRegionFinder> finder_;
+    std::unique_ptr<WallViewPlanner> planner_;
     mutable std::mutex mutex_;
     SeenMarks marks_;
     ReadingRecord record_; ///< marks_ is the live copy of record_.marks

@@ -52,7 +52,8 @@ public:
     ComposedFrame render(const NavigationState& state, FrameSize size, ViewType mainView) override;
     std::optional<ReadingSummary> readingSummary() const override;
     std::optional<NavigationState> missedRegionView(const NavigationState& from) override;
-    /// The view from `region`'s viewpoint turned to face its centre (EndoscopicCamera::aimAt);
+    /// The view from `region`'s viewpoint turned to face its aim point (the centre, or the
+    /// point StudyReading::aimed planned; EndoscopicCamera::aimAt);
     /// nothing when it has no viewpoint.
     std::optional<NavigationState> regionView(const NavigationState& from,
                                               const MissedRegion& region) const;

@@ -43,7 +43,8 @@ public:
     void markEndoscopic(SceneViewWidget* view, vtkRenderer* renderer, const NavigationState& state);
     /// Paints the unseen wall on the overview (at most twice a second); true when it did.
     bool paintOverview(OverviewScene& overview);
-    /// The state that shows `region`, marked looked at (aimed from `from` with `scene`).
+    /// The state that shows `region`, marked looked at: the view StudyReading::aimed plans
+    /// for it, turned from `from` with `scene`.
     NavigationState lookAt(const MissedRegion& region, const NavigationState& from,
                            const EndoscopicScene& scene);
     /// The next missed region (largest, not looked at yet), or nothing.
