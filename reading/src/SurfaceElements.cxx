@@ -29,6 +29,13 @@ std::uint64_t fnv(std::uint64_t h, std::uint64_t value) {
 /// reaches opacity 0.5 far along the wall).
 constexpr double kMarchStepVoxels = 0.34;
 constexpr int kMarchSteps = 18;
+
+/// The voxel whose centre is nearest index coordinates `p`.
+std::array<int, 3> roundedIndex(const glm::dvec3& p) {
+    return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)),
+            static_cast<int>(std::lround(p.z))};
+}
+
 /// Halvings of the last march step to find where the ray enters the wall (1/24 voxel).
 constexpr int kCrossingBisections = 3;
 
@@ -191,21 +198,9 @@ double SurfaceElements::elementSizeMm() const {
     return (grid_.spacingMm[0] + grid_.spacingMm[1] + grid_.spacingMm[2]) / 3.0;
 }
 
-int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& rayDir) const {
-    const glm::dvec3 spacing(grid_.spacingMm[0], grid_.spacingMm[1], grid_.spacingMm[2]);
-    const glm::dvec3 origin(grid_.originMm[0], grid_.originMm[1], grid_.originMm[2]);
-    glm::dvec3 step = rayDir / spacing; // index units per mm
-    const double longest = std::max({std::abs(step.x), std::abs(step.y), std::abs(step.z)});
-    if (!(longest > 0.0))
-        return -1;
-    step *= kMarchStepVoxels / longest;
-    glm::dvec3 q = (hitMm - origin) / spacing;
-    auto rounded = [](const glm::dvec3& p) {
-        return std::array<int, 3>{static_cast<int>(std::lround(p.x)),
-                                  static_cast<int>(std::lround(p.y)),
-                                  static_cast<int>(std::lround(p.z))};
-    };
-    std::array<int, 3> v = rounded(q);
+bool SurfaceElements::wallEntry(glm::dvec3 q, const glm::dvec3& step, std::array<int, 3>& v,
+                                glm::dvec3& entry) const {
+    v = roundedIndex(q);
     // `inLumen` and `inWall` bracket the point where the ray enters the mask's wall.
     glm::dvec3 inLumen = q, inWall = q;
     bool found = false;
@@ -213,7 +208,7 @@ int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& ray
         for (int n = 0; n < kMarchSteps; ++n) {
             inLumen = q;
             q += step;
-            const auto w = rounded(q);
+            const auto w = roundedIndex(q);
             if (!grid_.inside(w[0], w[1], w[2]))
                 break;
             if (!grid_.voxels[grid_.linear(w[0], w[1], w[2])]) {
@@ -227,7 +222,7 @@ int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& ray
         for (int n = 0; n < kMarchSteps && !found; ++n) {
             inWall = q;
             q -= step;
-            const auto w = rounded(q);
+            const auto w = roundedIndex(q);
             if (grid_.lumen(w[0], w[1], w[2])) {
                 v = w;
                 inLumen = q;
@@ -235,16 +230,30 @@ int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& ray
             }
         }
     }
-    if (!found)
+    for (int n = 0; found && n < kCrossingBisections; ++n) {
+        const glm::dvec3 mid = 0.5 * (inLumen + inWall);
+        const auto w = roundedIndex(mid);
+        (grid_.lumen(w[0], w[1], w[2]) ? inLumen : inWall) = mid;
+    }
+    entry = 0.5 * (inLumen + inWall);
+    return found;
+}
+
+int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& rayDir) const {
+    const glm::dvec3 spacing(grid_.spacingMm[0], grid_.spacingMm[1], grid_.spacingMm[2]);
+    const glm::dvec3 origin(grid_.originMm[0], grid_.originMm[1], grid_.originMm[2]);
+    glm::dvec3 step = rayDir / spacing; // index units per mm
+    const double longest = std::max({std::abs(step.x), std::abs(step.y), std::abs(step.z)});
+    if (!(longest > 0.0))
+        return -1;
+    step *= kMarchStepVoxels / longest;
+    std::array<int, 3> v{};
+    glm::dvec3 entry(0.0);
+    if (!wallEntry((hitMm - origin) / spacing, step, v, entry))
         return -1;
     // The wall point: where the ray enters the mask's wall (the surface whose area the
     // elements carry), not the rendered hit, which may lie a fraction of a voxel off it.
-    for (int n = 0; n < kCrossingBisections; ++n) {
-        const glm::dvec3 mid = 0.5 * (inLumen + inWall);
-        const auto w = rounded(mid);
-        (grid_.lumen(w[0], w[1], w[2]) ? inLumen : inWall) = mid;
-    }
-    const glm::dvec3 wallMm = origin + 0.5 * (inLumen + inWall) * spacing;
+    const glm::dvec3 wallMm = origin + entry * spacing;
     int e = find(v[0], v[1], v[2]);
     if (e < 0) {
         static const int face[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},

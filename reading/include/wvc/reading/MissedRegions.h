@@ -27,7 +27,8 @@ struct MissedRegion {
     glm::dvec3 centerMm{0.0}; ///< the patch element nearest the patch's area centroid
     int centerElement = -1;
     /// The nearest fly-through stop from which a straight line through the lumen reaches
-    /// the centre (the nearest stop when none does), -1 without cameras.
+    /// the centre (the nearest stop when none does), -1 without cameras; the stop planned
+    /// for it once StudyReading::aimed has run.
     int cameraIndex = -1;
     /// The point to face from cameraIndex: the centre, unless a view was planned for the
     /// region (StudyReading::aimed).

@@ -53,9 +53,10 @@ public:
     /// the ray crossed before it entered non-lumen voxels (marching in steps of about a third
     /// of a voxel, at most six voxels either way), so a hit on a fold's near side is never
     /// credited to its far side (when that voxel touches the wall only at an edge or corner,
-    /// its face neighbour element nearest the hit). Then, since at a grazing angle that voxel
-    /// lies up the ray from the wall point, the element nearest the hit reached from it along
-    /// the wall, not beyond the hit along the ray. -1 when there is none.
+    /// its face neighbour element nearest the wall point). Then the element nearest the
+    /// point where the ray entered the wall (the surface the elements' areas come from; the
+    /// rendered hit may lie a fraction of a voxel off it), reached from that voxel along the
+    /// wall, not beyond that point along the ray. -1 when there is none.
     int elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& rayDir) const;
     /// The element nearest a point (within two voxels), or -1 (mesh vertices, overview).
     int nearestElement(const glm::dvec3& pointMm) const;
@@ -75,6 +76,11 @@ private:
     void indexRows();
     glm::vec3 maskNormal(int i, int j, int k) const;
     void buildNeighbours() const;
+    /// From `q` (index coordinates of a rendered hit), marching in `step`s along the ray:
+    /// the last lumen voxel `v` before the ray enters the wall, and where it enters
+    /// (`entry`, index coordinates, to 1/24 voxel). False when no wall is within reach.
+    bool wallEntry(glm::dvec3 q, const glm::dvec3& step, std::array<int, 3>& v,
+                   glm::dvec3& entry) const;
     /// From element `e`, the nearest element to `hitMm` reached along the wall without
     /// going beyond the hit along `ray` (half an element's slack).
     int nearestAlongWall(int e, const glm::dvec3& hitMm, const glm::dvec3& ray) const;
