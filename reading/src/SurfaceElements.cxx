@@ -30,6 +30,15 @@ std::uint64_t fnv(std::uint64_t h, std::uint64_t value) {
 constexpr double kMarchStepVoxels = 0.34;
 constexpr int kMarchSteps = 18;
 
+/// The voxel whose centre is nearest index coordinates `p`.
+std::array<int, 3> roundedIndex(const glm::dvec3& p) {
+    return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)),
+            static_cast<int>(std::lround(p.z))};
+}
+
+/// Halvings of the last march step to find where the ray enters the wall (1/24 voxel).
+constexpr int kCrossingBisections = 3;
+
 } // namespace
 
 SurfaceElements::SurfaceElements(const LumenGrid& grid) : grid_(grid) {
@@ -189,6 +198,47 @@ double SurfaceElements::elementSizeMm() const {
     return (grid_.spacingMm[0] + grid_.spacingMm[1] + grid_.spacingMm[2]) / 3.0;
 }
 
+bool SurfaceElements::wallEntry(glm::dvec3 q, const glm::dvec3& step, std::array<int, 3>& v,
+                                glm::dvec3& entry) const {
+    v = roundedIndex(q);
+    // `inLumen` and `inWall` bracket the point where the ray enters the mask's wall.
+    glm::dvec3 inLumen = q, inWall = q;
+    bool found = false;
+    if (grid_.lumen(v[0], v[1], v[2])) { // forward to the last lumen voxel before the wall
+        for (int n = 0; n < kMarchSteps; ++n) {
+            inLumen = q;
+            q += step;
+            const auto w = roundedIndex(q);
+            if (!grid_.inside(w[0], w[1], w[2]))
+                break;
+            if (!grid_.voxels[grid_.linear(w[0], w[1], w[2])]) {
+                inWall = q;
+                found = true;
+                break;
+            }
+            v = w;
+        }
+    } else { // back towards the eye to the first lumen voxel
+        for (int n = 0; n < kMarchSteps && !found; ++n) {
+            inWall = q;
+            q -= step;
+            const auto w = roundedIndex(q);
+            if (grid_.lumen(w[0], w[1], w[2])) {
+                v = w;
+                inLumen = q;
+                found = true;
+            }
+        }
+    }
+    for (int n = 0; found && n < kCrossingBisections; ++n) {
+        const glm::dvec3 mid = 0.5 * (inLumen + inWall);
+        const auto w = roundedIndex(mid);
+        (grid_.lumen(w[0], w[1], w[2]) ? inLumen : inWall) = mid;
+    }
+    entry = 0.5 * (inLumen + inWall);
+    return found;
+}
+
 int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& rayDir) const {
     const glm::dvec3 spacing(grid_.spacingMm[0], grid_.spacingMm[1], grid_.spacingMm[2]);
     const glm::dvec3 origin(grid_.originMm[0], grid_.originMm[1], grid_.originMm[2]);
@@ -197,38 +247,13 @@ int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& ray
     if (!(longest > 0.0))
         return -1;
     step *= kMarchStepVoxels / longest;
-    glm::dvec3 q = (hitMm - origin) / spacing;
-    auto rounded = [](const glm::dvec3& p) {
-        return std::array<int, 3>{static_cast<int>(std::lround(p.x)),
-                                  static_cast<int>(std::lround(p.y)),
-                                  static_cast<int>(std::lround(p.z))};
-    };
-    std::array<int, 3> v = rounded(q);
-    bool found = false;
-    if (grid_.lumen(v[0], v[1], v[2])) { // forward to the last lumen voxel before the wall
-        for (int n = 0; n < kMarchSteps; ++n) {
-            q += step;
-            const auto w = rounded(q);
-            if (!grid_.inside(w[0], w[1], w[2]))
-                break;
-            if (!grid_.voxels[grid_.linear(w[0], w[1], w[2])]) {
-                found = true;
-                break;
-            }
-            v = w;
-        }
-    } else { // back towards the eye to the first lumen voxel
-        for (int n = 0; n < kMarchSteps && !found; ++n) {
-            q -= step;
-            const auto w = rounded(q);
-            if (grid_.lumen(w[0], w[1], w[2])) {
-                v = w;
-                found = true;
-            }
-        }
-    }
-    if (!found)
+    std::array<int, 3> v{};
+    glm::dvec3 entry(0.0);
+    if (!wallEntry((hitMm - origin) / spacing, step, v, entry))
         return -1;
+    // The wall point: where the ray enters the mask's wall (the surface whose area the
+    // elements carry), not the rendered hit, which may lie a fraction of a voxel off it.
+    const glm::dvec3 wallMm = origin + entry * spacing;
     int e = find(v[0], v[1], v[2]);
     if (e < 0) {
         static const int face[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
@@ -236,7 +261,7 @@ int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& ray
         double bestD = std::numeric_limits<double>::max();
         for (const auto& f : face) {
             const int c = find(v[0] + f[0], v[1] + f[1], v[2] + f[2]);
-            const double dist = c < 0 ? bestD : glm::distance(positionMm(c), hitMm);
+            const double dist = c < 0 ? bestD : glm::distance(positionMm(c), wallMm);
             if (dist < bestD) {
                 bestD = dist;
                 e = c;
@@ -245,7 +270,7 @@ int SurfaceElements::elementAtHit(const glm::dvec3& hitMm, const glm::dvec3& ray
         if (e < 0)
             return -1;
     }
-    return nearestAlongWall(e, hitMm, rayDir);
+    return nearestAlongWall(e, wallMm, rayDir);
 }
 
 int SurfaceElements::nearestAlongWall(int e, const glm::dvec3& hitMm, const glm::dvec3& ray) const {
