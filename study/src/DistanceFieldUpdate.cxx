@@ -15,6 +15,10 @@
 #include <cstdint>
 #include <cstring>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 namespace wvc {
 namespace {
 
@@ -125,6 +129,25 @@ void forInner(const VoxelBox& inner, const VoxelBox& outer, const std::array<int
         }
 }
 
+/// A copy of the byte image, its voxels in huge pages where the system offers them (first
+/// touches of a fresh 100 MB buffer otherwise cost more than the copy).
+vtkSmartPointer<vtkImageData> copyInHugePages(vtkImageData* image, size_t count) {
+    auto copy = vtkSmartPointer<vtkImageData>::New();
+    copy->CopyStructure(image);
+    copy->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    copy->GetPointData()->GetScalars()->SetName(image->GetPointData()->GetScalars()->GetName());
+    void* to = copy->GetScalarPointer();
+#ifdef MADV_HUGEPAGE
+    constexpr uintptr_t kPage = 4096;
+    const uintptr_t begin = (reinterpret_cast<uintptr_t>(to) + kPage - 1) & ~(kPage - 1);
+    const uintptr_t end = (reinterpret_cast<uintptr_t>(to) + count) & ~(kPage - 1);
+    if (end > begin + (1u << 21))
+        madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
+    std::memcpy(to, image->GetScalarPointer(), count);
+    return copy;
+}
+
 std::array<int, 3> dimensionsOf(vtkImageData* image) {
     std::array<int, 3> n{};
     image->GetDimensions(n.data());
@@ -173,8 +196,7 @@ DistanceFieldUpdate::Outcome DistanceFieldUpdate::apply(vtkImageData* before, vt
             reach = double(deepestWritten); // a wide new region: grow the boxes to its depth
             continue;
         }
-        auto bytes = vtkSmartPointer<vtkImageData>::New();
-        bytes->DeepCopy(fields.voxels);
+        vtkSmartPointer<vtkImageData> bytes = copyInHugePages(fields.voxels, count);
         auto* out = static_cast<std::uint8_t*>(bytes->GetScalarPointer());
         const auto* in = static_cast<const std::uint8_t*>(local.voxels->GetScalarPointer());
         forInner(written, transformed, n, [&](size_t full, size_t v) {
