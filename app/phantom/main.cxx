@@ -25,6 +25,7 @@ const char* const kUsage =
     "                   [--size full|medium|small] [--seed N]\n"
     "                   [--submerged] [--kissing] [--stomach] [--oral-contrast] [--collapsed]\n"
     "                   [--tangled-sigmoid] [--rectal-tube] [--table] [--hard-cases]\n"
+    "                   [--noise HU] [--slice-mm T] [--quantize HU]\n"
     "       wvc-phantom --colon-model SURFACE.vtk --spacing MM -o CT.nii.gz [--max-dim N]\n"
     "Hard cases seen on real scans (any combination; --hard-cases turns all on):\n"
     "  --submerged        >= 150 mm of the descending colon filled with tagged fluid\n"
@@ -35,6 +36,11 @@ const char* const kUsage =
     "  --tangled-sigmoid  a redundant sigmoid whose loops pile up in the pelvis\n"
     "  --rectal-tube      a rectal catheter with its balloon in the rectum\n"
     "  --table            the CT table (with air inside) under the patient\n"
+    "Scan artefacts (the phantom of the same seed without them is their noiseless thin-slice\n"
+    "reference: same anatomy, geometry and centerline):\n"
+    "  --noise HU         low-dose noise, spatially correlated, of this standard deviation\n"
+    "  --slice-mm T       thick slices: T mm thick (Gaussian slice profile), one every T mm\n"
+    "  --quantize HU      8-bit export steps: values rounded to multiples of HU\n"
     "--colon-model voxelizes a closed colon surface (VTK legacy polydata, mm) into a CT with\n"
     "air inside it, at --spacing mm (no axis over --max-dim voxels, default 256).";
 
@@ -70,6 +76,21 @@ double parseNumber(const std::string& text, const char* option, double lo, doubl
                               std::to_string(int(lo)) + " to " + std::to_string(int(hi)) +
                               ", got '" + text + "'");
     return v;
+}
+
+/// --noise, --slice-mm and --quantize into options.artefacts.
+void parseArtefacts(Arguments& a, const std::string& noise, const std::string& slice,
+                    const std::string& quantize) {
+    wvc::PhantomScanArtefacts& s = a.options.artefacts;
+    if (!noise.empty())
+        s.noiseHu = parseNumber(noise, "--noise", 0, 1000);
+    if (!slice.empty())
+        s.sliceMm = parseNumber(slice, "--slice-mm", 0, 20);
+    if (!quantize.empty())
+        s.quantizeHu = parseNumber(quantize, "--quantize", 0, 256);
+    if (s.any() && !a.colonModel.empty())
+        throw wvc::InputError("--noise, --slice-mm and --quantize are for the synthetic "
+                              "phantom, not --colon-model");
 }
 
 /// The --colon-model options: a surface, its voxel spacing and grid limit, a NIfTI output.
@@ -111,6 +132,10 @@ Arguments parseArguments(int argc, char** argv) {
     app.add_flag("--table", h.table);
     bool allHard = false;
     app.add_flag("--hard-cases", allHard);
+    std::string noise, slice, quantize;
+    app.add_option("--noise", noise);
+    app.add_option("--slice-mm", slice);
+    app.add_option("--quantize", quantize);
     std::string spacing, maxDim;
     app.add_option("--colon-model", a.colonModel);
     app.add_option("--spacing", spacing);
@@ -131,6 +156,7 @@ Arguments parseArguments(int argc, char** argv) {
     if (allHard)
         a.options.hard = wvc::PhantomHardCases::all();
     parseModelOptions(a, spacing, maxDim);
+    parseArtefacts(a, noise, slice, quantize);
     if (a.output.empty() && a.dicomFolder.empty())
         throw wvc::InputError(std::string("no output given (") + kShortUsage + ")");
     if (!a.dicomOptions.sameStudyAs.empty() && a.dicomFolder.empty())

@@ -112,6 +112,10 @@ json truthToJson(const PhantomTruth& t, const std::string& ctFile, const std::st
         j["small_bowel_pockets"].push_back({{"center_mm", g.centerMm}, {"radius_mm", g.radiusMm}});
     if (t.hard.any())
         hardCasesToJson(t, j);
+    if (t.artefacts.any())
+        j["scan_artefacts"] = {{"noise_hu", t.artefacts.noiseHu},
+                               {"slice_mm", t.artefacts.sliceMm},
+                               {"quantize_hu", t.artefacts.quantizeHu}};
     return j;
 }
 
@@ -147,6 +151,11 @@ PhantomTruth truthFromJson(const json& j) {
     t.seed = j.value("seed", 0u);
     readLists(j, t);
     hardCasesFromJson(j, t);
+    if (j.contains("scan_artefacts")) {
+        const json& a = j.at("scan_artefacts");
+        t.artefacts = {a.value("noise_hu", 0.0), a.value("slice_mm", 0.0),
+                       a.value("quantize_hu", 0.0)};
+    }
     if (t.centerlineMm.size() != t.centerlineIjk.size() ||
         t.centerlineMm.size() != t.radiiMm.size())
         throw InputError("phantom truth: centerline arrays differ in length");

@@ -3,6 +3,7 @@
 #include "BodyModel.h"
 #include "ColonAnatomy.h"
 #include "DistractorPainter.h"
+#include "ScanArtefacts.h"
 #include "TubeRasterizer.h"
 #include "VolumeFilters.h"
 
@@ -230,6 +231,11 @@ Phantom generatePhantom(const PhantomOptions& options, const Progress& progress)
     phantom.truth.hard = options.hard;
     fillHardCaseTruth(anatomy, phantom.truth);
     phantom.truth.stomachGasMl = distractors.stomachGasMl();
+    if (options.artefacts.any()) {
+        progress("phantom: scan artefacts", 0.0);
+        progress.check();
+        ScanArtefacts::apply(phantom, options.artefacts, options.seed, s * g.spacing.z);
+    }
     progress("phantom: done", 1.0);
     return phantom;
 }

@@ -6,11 +6,14 @@
 #include "wvc/rendering/ColonTransferFunction.h"
 #include "wvc/rendering/DistanceFieldRayCastMapper.h"
 #include "wvc/rendering/NavigationMarkColors.h"
+#include "wvc/rendering/WallSmoothing.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkDataArray.h>
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkImageData.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -61,20 +64,48 @@ vtkSmartPointer<vtkActor> makeCenterlineActor(vtkPolyData* line) {
     return actor;
 }
 
+/// The distance field's voxels when it is one unsigned char per voxel on the CT's grid.
+const std::uint8_t* distanceOnGrid(vtkImageData* ct, vtkImageData* distance) {
+    if (!distance || distance->GetScalarType() != VTK_UNSIGNED_CHAR ||
+        distance->GetNumberOfScalarComponents() != 1)
+        return nullptr;
+    int a[3], b[3];
+    ct->GetDimensions(a);
+    distance->GetDimensions(b);
+    if (!std::equal(a, a + 3, b))
+        return nullptr;
+    return static_cast<const std::uint8_t*>(distance->GetScalarPointer());
+}
+
 } // namespace
 
-EndoscopicScene::EndoscopicScene(const Study& study, MapperKind kind)
-    : kind_(kind), camera_(checkedPath(study)) {
-    vtkSmartPointer<vtkImageData> ct = RenderCleansing::displayCt(study);
+vtkSmartPointer<vtkImageData> EndoscopicScene::smoothedCt(vtkImageData* displayCt,
+                                                          vtkImageData* distance,
+                                                          WallSmoothingPreset preset) {
+    if (preset == WallSmoothingPreset::Off || displayCt->GetScalarType() != VTK_SHORT ||
+        displayCt->GetNumberOfScalarComponents() != 1)
+        return displayCt;
+    auto smoothed = vtkSmartPointer<vtkImageData>::New();
+    smoothed->DeepCopy(displayCt);
+    int dims[3];
+    smoothed->GetDimensions(dims);
+    WallSmoothing::apply(static_cast<std::int16_t*>(smoothed->GetScalarPointer()),
+                         {dims[0], dims[1], dims[2]}, preset, distanceOnGrid(displayCt, distance));
+    return smoothed;
+}
+
+EndoscopicScene::EndoscopicScene(const Study& study, MapperKind kind, WallSmoothingPreset smoothing)
+    : kind_(kind), camera_(checkedPath(study)), distance_(study.distance) {
+    displayCt_ = RenderCleansing::displayCt(study);
     if (kind == MapperKind::Wvc) {
         wvcMapper_ = vtkSmartPointer<DistanceFieldRayCastMapper>::New();
-        wvcMapper_->SetInputData(ct);
         wvcMapper_->SetDistanceField(study.distance);
         wvcMapper_->SetStepFraction(kStepFraction);
         mapper_ = wvcMapper_;
     } else {
-        mapper_ = makeStockMapper(ct);
+        mapper_ = makeStockMapper(displayCt_);
     }
+    setWallSmoothing(smoothing);
     volume_ = vtkSmartPointer<vtkVolume>::New();
     volume_->SetMapper(mapper_);
     volume_->SetProperty(ColonTransferFunction::makeProperty());
@@ -117,6 +148,21 @@ void EndoscopicScene::setNavigation(const NavigationState& state) {
 void EndoscopicScene::setSkipping(bool on) {
     if (wvcMapper_)
         wvcMapper_->SetSkipping(on);
+}
+
+void EndoscopicScene::setWallSmoothing(WallSmoothingPreset preset) {
+    if (mapper_->GetInput() && preset == smoothing_)
+        return;
+    smoothing_ = preset;
+    vtkSmartPointer<vtkImageData> ct = smoothedCt(displayCt_, distance_, preset);
+    mapper_->SetInputData(ct);
+    const bool clamped = ct != displayCt_ && distanceOnGrid(displayCt_, distance_);
+    if (wvcMapper_)
+        wvcMapper_->SetClampedDistance(clamped ? WallSmoothing::kClampedDistance : 0.0);
+}
+
+vtkImageData* EndoscopicScene::renderedCt() const {
+    return vtkImageData::SafeDownCast(mapper_->GetInput());
 }
 
 void EndoscopicScene::setCenterlineVisible(bool on) {

@@ -25,6 +25,9 @@ using namespace wvc::test;
 namespace {
 
 constexpr int kSide = 160;
+/// The mapper is tested on the CT as given (the wall smoothing off), except where a test says.
+constexpr auto kWvc = EndoscopicScene::MapperKind::Wvc;
+constexpr auto kRaw = WallSmoothingPreset::Off;
 
 /// Writes `f` to /tmp/mapper-look/NAME.png when WVC_MAPPER_LOOK is set (for eyeballing).
 void look(const std::string& name, const RgbFrame& f) {
@@ -52,34 +55,41 @@ NavigationState at(int index) {
 
 } // namespace
 
+// For every wall smoothing preset: the filtered CT keeps the lumen far from the wall
+// transparent and the mapper's skips stop farther from the wall (ClampedDistance).
 TEST(MapperRender, SkippingDoesNotChangeTheImageOverAFlyThrough) {
-    EndoscopicScene scene(tube());
+    EndoscopicScene scene(tube(), kWvc, kRaw);
     OffscreenView view(scene.renderer(), kSide, kSide);
     auto errors = vtkSmartPointer<ErrorCounter>::New();
     errors->watch(scene.volume()->GetMapper());
     const int frames = 20;
     const int count = static_cast<int>(tube().path.size());
-    double worst = 99.0;
-    for (int f = 0; f < frames; ++f) {
-        NavigationState s = at(2 + f * (count * 3 / 4) / frames); // the end looks out of the box
-        s.yawDeg = float(f % 5) * 6.0f - 12.0f;                   // look around a little too
-        scene.setNavigation(s);
-        scene.setSkipping(true);
-        const RgbFrame skipped = view.render();
-        scene.setSkipping(false);
-        const RgbFrame full = view.render();
-        if (f == 0 || f == 10) {
-            look("skip-" + std::to_string(f), skipped);
-            look("noskip-" + std::to_string(f), full);
+    for (int p = 0; p < kWallSmoothingPresetCount; ++p) {
+        const auto preset = static_cast<WallSmoothingPreset>(p);
+        scene.setWallSmoothing(preset);
+        double worst = 99.0;
+        for (int f = 0; f < frames; ++f) {
+            NavigationState s = at(2 + f * (count * 3 / 4) / frames); // the end looks out
+            s.yawDeg = float(f % 5) * 6.0f - 12.0f;                   // look around a little
+            scene.setNavigation(s);
+            scene.setSkipping(true);
+            const RgbFrame skipped = view.render();
+            scene.setSkipping(false);
+            const RgbFrame full = view.render();
+            if (f == 0 || f == 10) {
+                look("skip-" + std::to_string(f), skipped);
+                look("noskip-" + std::to_string(f), full);
+            }
+            EXPECT_GT(hitFraction(full), 0.9)
+                << "frame " << f << ": inside the tube the wall fills the view";
+            const double psnr = psnrRgb(skipped, full);
+            worst = std::min(worst, psnr);
+            EXPECT_GE(psnr, 40.0) << "frame " << f << ", " << wallSmoothingPresetName(preset);
         }
-        EXPECT_GT(hitFraction(full), 0.9)
-            << "frame " << f << ": inside the tube the wall fills the view";
-        const double psnr = psnrRgb(skipped, full);
-        worst = std::min(worst, psnr);
-        EXPECT_GE(psnr, 40.0) << "frame " << f;
+        std::cout << "worst PSNR skip vs no-skip over " << frames << " frames, wall smoothing "
+                  << wallSmoothingPresetName(preset) << ": " << worst << " dB\n";
     }
     EXPECT_EQ(errors->count, 0) << errors->last;
-    std::cout << "worst PSNR skip vs no-skip over " << frames << " frames: " << worst << " dB\n";
 }
 
 // Threshold: the gradient texture holds the CT's central differences quantised to 4 HU, so a
@@ -87,7 +97,7 @@ TEST(MapperRender, SkippingDoesNotChangeTheImageOverAFlyThrough) {
 // degree at the wall; on the full phantom the two agree to 49.7 dB at worst over 600 frames.
 // 45 dB still fails a texture that is misaligned by a voxel or has an axis swapped (< 30 dB).
 TEST(MapperRender, GradientTextureShadesAsDifferencesOnTheFly) {
-    EndoscopicScene scene(tube());
+    EndoscopicScene scene(tube(), kWvc, kRaw);
     OffscreenView view(scene.renderer(), kSide, kSide);
     auto* mapper = DistanceFieldRayCastMapper::SafeDownCast(scene.volume()->GetMapper());
     ASSERT_NE(mapper, nullptr);
@@ -117,8 +127,8 @@ TEST(MapperRender, GradientTextureShadesAsDifferencesOnTheFly) {
 // (about 5% of the range) and PSNR >= 25 dB, far below what a misplaced camera, wrong
 // matrices or a wrong transfer function give (those differences measure 40+ levels).
 TEST(MapperRender, AgreesWithVtkStockGpuMapper) {
-    EndoscopicScene wvcScene(tube(), EndoscopicScene::MapperKind::Wvc);
-    EndoscopicScene vtkScene(tube(), EndoscopicScene::MapperKind::VtkStock);
+    EndoscopicScene wvcScene(tube(), kWvc, kRaw);
+    EndoscopicScene vtkScene(tube(), EndoscopicScene::MapperKind::VtkStock, kRaw);
     OffscreenView wvcView(wvcScene.renderer(), kSide, kSide);
     OffscreenView vtkView(vtkScene.renderer(), kSide, kSide);
     const int count = static_cast<int>(tube().path.size());
@@ -190,7 +200,7 @@ TEST(MapperRender, CenterlineBehindAFoldIsHiddenByTheDepthOfTheWall) {
     pose.viewAngleDeg = 70.0;
     for (bool withFold : {false, true}) {
         const Study study = foldStudy(withFold);
-        EndoscopicScene scene(study);
+        EndoscopicScene scene(study, kWvc, kRaw);
         scene.setCenterlineVisible(true);
         scene.setPose(pose);
         OffscreenView view(scene.renderer(), side, side);
@@ -216,7 +226,7 @@ TEST(MapperRender, CenterlineBehindAFoldIsHiddenByTheDepthOfTheWall) {
 // error below about 20 levels^2) admits that and fails on any change of geometry, camera,
 // transfer function or shading (those measure far below 30 dB).
 TEST(MapperRender, FrameMatchesTheBaselinePng) {
-    EndoscopicScene scene(tube());
+    EndoscopicScene scene(tube(), kWvc, kRaw);
     OffscreenView view(scene.renderer(), kSide, kSide);
     NavigationState s = at(30);
     s.yawDeg = 10.0f;
@@ -248,7 +258,7 @@ TEST(MapperRender, SurvivesResizesAndStudyChanges) {
     other.ringFoldZ = {70.0};
     const Study b = makeTubeStudy(other);
 
-    EndoscopicScene scene(a);
+    EndoscopicScene scene(a, kWvc, kRaw);
     auto* mapper = DistanceFieldRayCastMapper::SafeDownCast(scene.volume()->GetMapper());
     ASSERT_NE(mapper, nullptr);
     auto errors = vtkSmartPointer<ErrorCounter>::New();
@@ -261,7 +271,7 @@ TEST(MapperRender, SurvivesResizesAndStudyChanges) {
     ASSERT_EQ(resized.width, 220);
     ASSERT_EQ(resized.height, 180);
     {
-        EndoscopicScene fresh(a); // the same frame from a window created at that size
+        EndoscopicScene fresh(a, kWvc, kRaw); // the same frame from a window created at that size
         fresh.setNavigation(at(40));
         OffscreenView freshView(fresh.renderer(), 220, 180);
         EXPECT_GE(psnrRgb(resized, freshView.render()), 60.0);
@@ -272,7 +282,7 @@ TEST(MapperRender, SurvivesResizesAndStudyChanges) {
     mapper->SetInputData(b.ct);
     mapper->SetDistanceField(b.distance);
     const RgbFrame changed = view.render();
-    EndoscopicScene reference(b);
+    EndoscopicScene reference(b, kWvc, kRaw);
     reference.setNavigation(at(40));
     OffscreenView referenceView(reference.renderer(), 220, 180);
     const RgbFrame expected = referenceView.render();
@@ -289,7 +299,7 @@ TEST(MapperRender, SurvivesResizesAndStudyChanges) {
 
 TEST(MapperRender, HonoursTheVolumeMatrix) {
     // Moving and turning the volume and the camera together leaves the image unchanged.
-    EndoscopicScene scene(tube());
+    EndoscopicScene scene(tube(), kWvc, kRaw);
     OffscreenView view(scene.renderer(), kSide, kSide);
     const CameraPose pose = scene.pose(at(25));
     scene.setPose(pose);

@@ -21,6 +21,19 @@ if(TARGET wvc-phantom AND TARGET wvc-prepare)
       -DNAME=medium -P ${CMAKE_CURRENT_SOURCE_DIR}/MakePhantomStudy.cmake)
   set_tests_properties(render_medium_study_setup PROPERTIES FIXTURES_SETUP medium_study
     LABELS "render;app" TIMEOUT 300)
+  # `low_dose_study` and `thick_slice_study`: the medium phantom of the same seed with
+  # --noise 60 and with --slice-mm 2.5, whose reference is `medium_study` (wall smoothing).
+  foreach(artefact IN ITEMS "low_dose=--noise 60" "thick_slice=--slice-mm 2.5")
+    string(REPLACE "=" ";" artefact "${artefact}")
+    list(GET artefact 0 name)
+    list(GET artefact 1 args)
+    add_test(NAME render_${name}_study_setup
+      COMMAND ${CMAKE_COMMAND} -DPHANTOM=$<TARGET_FILE:wvc-phantom>
+        -DPREPARE=$<TARGET_FILE:wvc-prepare> -DDATA=${CMAKE_BINARY_DIR}/test-data -DSIZE=medium
+        -DNAME=${name} "-DARTEFACTS=${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/MakePhantomStudy.cmake)
+    set_tests_properties(render_${name}_study_setup PROPERTIES FIXTURES_SETUP ${name}_study
+      LABELS "render" TIMEOUT 300)
+  endforeach()
   add_test(NAME render_dicom_study_setup
     COMMAND ${CMAKE_COMMAND} -DPHANTOM=$<TARGET_FILE:wvc-phantom>
       -DPREPARE=$<TARGET_FILE:wvc-prepare> -DDATA=${CMAKE_BINARY_DIR}/test-data -DSIZE=small
@@ -43,6 +56,15 @@ endforeach()
 wvc_add_test(NAME test_render_picking LABEL render SOURCES test_render_picking.cxx
   LIBS wvc_render_test_support nlohmann_json::nlohmann_json GTest::gtest_main TIMEOUT 120)
 set_tests_properties(test_render_picking PROPERTIES FIXTURES_REQUIRED medium_study)
+
+# Wall smoothing against the low-dose and thick-slice phantoms (reference: medium_study).
+wvc_add_test(NAME test_wall_smoothing_render LABEL render
+  SOURCES test_wall_smoothing_render.cxx WallSmoothingProbe.cxx
+  LIBS wvc_render_test_support nlohmann_json::nlohmann_json GTest::gtest_main TIMEOUT 600)
+set_tests_properties(test_wall_smoothing_render PROPERTIES
+  FIXTURES_REQUIRED "medium_study;low_dose_study;thick_slice_study")
+wvc_add_test(NAME test_wall_smoothing LABEL unit SOURCES test_wall_smoothing.cxx
+  LIBS wvc_rendering GTest::gtest_main TIMEOUT 120)
 
 wvc_add_test(NAME test_overlay_painter LABEL unit SOURCES test_overlay_painter.cxx
   LIBS wvc_rendering GTest::gtest_main TIMEOUT 60)

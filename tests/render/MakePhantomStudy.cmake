@@ -3,7 +3,7 @@
 # JSON) or, with -DDICOM=1, from the same phantom written as a DICOM series
 # (<DATA>/<NAME>/dicom). Remade only when either program changed (a stamp, as MakeSmallStudy).
 # cmake -DPHANTOM=<wvc-phantom> -DPREPARE=<wvc-prepare> -DDATA=<dir> -DSIZE=<size>
-#       -DNAME=<name> [-DDICOM=1] -P this
+#       -DNAME=<name> [-DDICOM=1] [-DARTEFACTS="--noise 60"] -P this
 set(dir "${DATA}/${NAME}")
 set(study "${DATA}/${NAME}-study")
 set(stamp "${DATA}/${NAME}-study.stamp")
@@ -11,7 +11,7 @@ file(TIMESTAMP "${PHANTOM}" phantomTime "%Y-%m-%dT%H:%M:%S" UTC)
 file(TIMESTAMP "${PREPARE}" prepareTime "%Y-%m-%dT%H:%M:%S" UTC)
 file(SIZE "${PHANTOM}" phantomSize)
 file(SIZE "${PREPARE}" prepareSize)
-set(wanted "${phantomTime} ${phantomSize} ${prepareTime} ${prepareSize} ${SIZE} ${DICOM}")
+set(wanted "${phantomTime} ${phantomSize} ${prepareTime} ${prepareSize} ${SIZE} ${DICOM} ${ARTEFACTS}")
 if(EXISTS "${study}/study.json" AND EXISTS "${stamp}")
   file(READ "${stamp}" have)
   if(have STREQUAL wanted)
@@ -22,7 +22,8 @@ endif()
 file(REMOVE "${stamp}")
 file(REMOVE_RECURSE "${dir}")
 file(MAKE_DIRECTORY "${dir}")
-execute_process(COMMAND "${PHANTOM}" -o "${dir}/ct.nii.gz" --size ${SIZE} --seed 1
+separate_arguments(artefactArgs UNIX_COMMAND "${ARTEFACTS}")
+execute_process(COMMAND "${PHANTOM}" -o "${dir}/ct.nii.gz" --size ${SIZE} --seed 1 ${artefactArgs}
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "wvc-phantom failed (${rc})")

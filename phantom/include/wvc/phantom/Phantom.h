@@ -63,11 +63,33 @@ struct PhantomHardCases {
     static PhantomHardCases all() { return {true, true, true, true, true, true, true, true}; }
 };
 
+/// @brief Artefacts of real acquisitions, each off (0) by default. The phantom of a seed with
+/// any of them keeps the same anatomy, geometry (field of view, origin, in-plane grid) and true
+/// centerline as the phantom of that seed without them, which is their noiseless thin-slice
+/// reference. Applied in this order: slices, noise, quantization.
+struct PhantomScanArtefacts {
+    /// Low-dose noise: Gaussian noise of this standard deviation (HU), spatially correlated
+    /// (white noise smoothed by a Gaussian of 0.6 voxel along each axis, then scaled to exactly
+    /// this deviation), added to the whole volume before clamping to [-1024, 3071].
+    double noiseHu = 0;
+    /// Thick slices: slices this many mm thick, one every this many mm (the z spacing becomes
+    /// it; the slice count follows from the same z extent), each the thin-slice volume
+    /// weighted so that the slice sensitivity profile (the thin phantom's own z blur and a
+    /// Gaussian on top) has this full width at half maximum.
+    /// The true lumen is resampled the same way (>= 0.5), the distractor labels take the
+    /// nearest thin slice. Must be at least the thin z spacing.
+    double sliceMm = 0;
+    /// 8-bit export: values rounded to the nearest multiple of this many HU above -1024.
+    double quantizeHu = 0;
+    bool any() const { return noiseHu > 0 || sliceMm > 0 || quantizeHu > 0; }
+};
+
 /// @brief What to generate. The same options always give the same phantom (same CT bytes).
 struct PhantomOptions {
     PhantomSize size = PhantomSize::Medium;
     std::uint32_t seed = 1;
     PhantomHardCases hard;
+    PhantomScanArtefacts artefacts;
 };
 
 /// @brief Labels of the distractor mask (PhantomTruth::distractors): what is not colon lumen
@@ -145,6 +167,8 @@ struct PhantomTruth {
     /// contact, with the length over which the walls touch.
     std::vector<PhantomPathRange> contactRanges;
     double stomachGasMl = 0; ///< volume of the stomach gas bubble
+    /// The scan artefacts asked for (truth.json `scan_artefacts`, absent when none).
+    PhantomScanArtefacts artefacts;
 };
 
 /// @brief A phantom CT and its ground truth. `ct` is VTK_SHORT HU with origin and spacing set and
@@ -162,7 +186,9 @@ void phantomGrid(PhantomSize size, std::array<int, 3>& dims, std::array<double, 
 /// and soft tissue, spine, lung bases, small-bowel gas pockets, and a colon from rectum to
 /// cecum with haustral folds, polyps, tagged fluid pools, partial-volume blur (Gaussian,
 /// sigma 0.6 voxel of the grid) and noise (Gaussian, sigma 18 HU), clamped to [-1024, 3071].
-/// Deterministic for a seed. Reports progress, honours cancellation (CancelledError).
+/// Deterministic for a seed. Then options.artefacts (PhantomScanArtefacts), if any; throws
+/// InputError when sliceMm is below the grid's z spacing. Reports progress, honours
+/// cancellation (CancelledError).
 Phantom generatePhantom(const PhantomOptions& options, const Progress& progress = {});
 
 /// Writes ct to `ctPath` (.nii.gz or .nii), `<stem>.truth.json` and `<stem>.lumen.nii.gz`

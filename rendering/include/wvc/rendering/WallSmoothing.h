@@ -1,0 +1,67 @@
+#pragma once
+/// @file WallSmoothing.h
+/// @brief The endoscopic view's wall smoothing: an edge-preserving filtered copy of the CT that
+/// the distance-field mapper renders, so that low-dose noise and slice steps do not show as
+/// bumps and terraces on the wall. The raw CT stays for slices, HU read-outs and measurement.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace wvc {
+
+/// @brief How strongly the rendered wall is smoothed (View > Endoscopic look, `wvc-server
+/// --wall-smoothing`). Standard is the default.
+enum class WallSmoothingPreset {
+    Off,      ///< the raw CT is rendered
+    Low,      ///< light: keeps the finest mucosal texture, removes part of the noise
+    Standard, ///< the default: removes low-dose noise bumps and slice terraces
+    High,     ///< strong: very noisy or thick-slice scans
+};
+constexpr int kWallSmoothingPresetCount = 4;
+
+/// Settings and command-line name: "off", "low", "standard", "high".
+const char* wallSmoothingPresetName(WallSmoothingPreset preset);
+/// Menu text, e.g. "Wall smoothing: standard".
+const char* wallSmoothingPresetTitle(WallSmoothingPreset preset);
+/// Parses a name written by wallSmoothingPresetName; empty when unknown.
+std::optional<WallSmoothingPreset> parseWallSmoothingPreset(const std::string& name);
+
+/// @brief A preset's filter: a separable Gaussian whose sigma is given in voxels of each axis,
+/// so that in millimetres it follows the grid: along z it is matched to the slice spacing (thick
+/// slices get the z smoothing that removes their terraces, thin ones less). It keeps the
+/// partial-volume values that place the wall between voxels (an edge-stopping filter such as a
+/// bilateral one pushes them to either side and the wall snaps to the voxel grid in steps).
+/// Where a distance field is given only the voxels near the wall change (see apply()).
+struct WallSmoothingKernel {
+    double sigmaVoxels = 0; ///< 0: the preset is Off
+    int passes = 0;         ///< 0: Off
+};
+WallSmoothingKernel wallSmoothingKernel(WallSmoothingPreset preset);
+
+/// @brief Computes the filtered copy in place, on all cores.
+class WallSmoothing {
+public:
+    /// The HU value that lumen voxels far from the wall are clamped to at most (the transfer
+    /// functions' transparent level): see apply().
+    static constexpr std::int16_t kLumenCeilingHu = -600;
+    /// Lumen voxels whose distance-field value is at least this are clamped (the mapper's
+    /// DistanceFieldRayCastMapper::SetClampedDistance on a filtered CT).
+    static constexpr int kClampedDistance = 2;
+
+    /// Voxels on either side of the lumen boundary that change where a distance field is
+    /// given: the rendered wall, and the central differences that shade it, lie within.
+    static constexpr int kBandVoxels = 4;
+
+    /// Filters `hu` (x fastest, dims[0] x dims[1] x dims[2]) with `preset`'s kernel, on
+    /// std::thread::hardware_concurrency() threads. With a distance field on the same grid
+    /// (`distance`, voxels to the wall, 0 in the wall) only the voxels within kBandVoxels of the
+    /// lumen boundary change (much less work than the whole volume), and every voxel with
+    /// distance >= kClampedDistance ends at most kLumenCeilingHu, so that skipped samples stay
+    /// exactly transparent. Off leaves `hu` untouched.
+    static void apply(std::int16_t* hu, const std::array<int, 3>& dims, WallSmoothingPreset preset,
+                      const std::uint8_t* distance = nullptr);
+};
+
+} // namespace wvc
