@@ -56,7 +56,6 @@ void DistanceFieldRayCastMapper::PrintSelf(ostream& os, vtkIndent indent) {
     os << indent << "Skipping: " << (Skipping ? "on" : "off") << "\n";
     os << indent << "GradientTexture: " << (GradientTexture ? "on" : "off") << "\n";
     os << indent << "StepFraction: " << StepFraction << "\n";
-    os << indent << "ClampedDistance: " << ClampedDistance << "\n";
     os << indent << "DistanceField: " << static_cast<void*>(DistanceField) << "\n";
 }
 
@@ -131,9 +130,8 @@ void DistanceFieldRayCastMapper::setUniforms(vtkRenderer* renderer, vtkVolume* v
     int width = 1, height = 1, x = 0, y = 0;
     renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
     const double aspect = height > 0 ? double(width) / double(height) : 1.0;
-    const RayCastGeometry g =
-        RayCastGeometry::compute(renderer->GetActiveCamera(), aspect, volume->GetMatrix(), ct,
-                                 StepFraction, ClampedDistance);
+    const RayCastGeometry g = RayCastGeometry::compute(renderer->GetActiveCamera(), aspect,
+                                                       volume->GetMatrix(), ct, StepFraction);
     vtkShaderProgram* p = quad_->Program;
     glm::mat4 m = glm::mat4(g.ndcToWorld);
     p->SetUniformMatrix4x4("u_ndcToWorld", glm::value_ptr(m));

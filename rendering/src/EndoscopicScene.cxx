@@ -156,9 +156,6 @@ void EndoscopicScene::setWallSmoothing(WallSmoothingPreset preset) {
     smoothing_ = preset;
     vtkSmartPointer<vtkImageData> ct = smoothedCt(displayCt_, distance_, preset);
     mapper_->SetInputData(ct);
-    const bool clamped = ct != displayCt_ && distanceOnGrid(displayCt_, distance_);
-    if (wvcMapper_)
-        wvcMapper_->SetClampedDistance(clamped ? WallSmoothing::kClampedDistance : 0.0);
 }
 
 vtkImageData* EndoscopicScene::renderedCt() const {

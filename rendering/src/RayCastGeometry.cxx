@@ -28,8 +28,7 @@ glm::dmat4 toGlm(vtkMatrix4x4* m) {
 } // namespace
 
 RayCastGeometry RayCastGeometry::compute(vtkCamera* camera, double aspect, vtkMatrix4x4* propMatrix,
-                                         vtkImageData* image, double stepFraction,
-                                         double clampedDistance) {
+                                         vtkImageData* image, double stepFraction) {
     RayCastGeometry g;
     g.worldToNdc = toGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
     g.ndcToWorld = glm::inverse(g.worldToNdc);
@@ -66,13 +65,6 @@ RayCastGeometry RayCastGeometry::compute(vtkCamera* camera, double aspect, vtkMa
     // interpolates to below -690 HU: transparent for a transfer function that is transparent
     // below -600 HU (ColonTransferFunction).
     g.skipMarginMm = 0.5 * std::sqrt(diagonalSq) + 1e-3 * g.minSpacingMm;
-    // On a filtered CT only the voxels whose stored distance d >= D (clampedDistance) are known
-    // transparent. A voxel with d < D lies less than D units from the wall (d is rounded down),
-    // and every voxel a sample interpolates lies within one voxel diagonal of it, so a margin
-    // of one diagonal plus D units keeps every skipped sample's eight voxels at d >= D.
-    if (clampedDistance > 0.0)
-        g.skipMarginMm =
-            std::sqrt(diagonalSq) + clampedDistance * g.minSpacingMm + 1e-3 * g.minSpacingMm;
     double boxDiagonalSq = 0.0;
     for (int a = 0; a < 3; ++a)
         boxDiagonalSq += std::pow((dims[a] - 1) * edges[a], 2.0);

@@ -28,12 +28,8 @@ struct RayCastGeometry {
 
     /// `stepFraction`: the sample distance as a fraction of the smallest voxel edge.
     /// `propMatrix`: the vtkVolume's model -> world matrix (may be null: identity).
-    /// `clampedDistance` > 0: the image is a filtered CT whose voxels are known transparent
-    /// only from that distance-field value on (WallSmoothing); the skip margin grows so that
-    /// no skipped sample interpolates a voxel nearer the wall.
     static RayCastGeometry compute(vtkCamera* camera, double aspect, vtkMatrix4x4* propMatrix,
-                                   vtkImageData* image, double stepFraction,
-                                   double clampedDistance = 0.0);
+                                   vtkImageData* image, double stepFraction);
 };
 
 } // namespace wvc

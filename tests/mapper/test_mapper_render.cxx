@@ -55,8 +55,9 @@ NavigationState at(int index) {
 
 } // namespace
 
-// For every wall smoothing preset: the filtered CT keeps the lumen far from the wall
-// transparent and the mapper's skips stop farther from the wall (ClampedDistance).
+// For every wall smoothing preset: the filtered CT keeps the lumen two voxels and more from the
+// wall transparent (WallSmoothing::kClampedDistance), so skipping stays as exact as on the raw
+// CT (worst frames 59-63 dB here, the raw CT 59.6 dB).
 TEST(MapperRender, SkippingDoesNotChangeTheImageOverAFlyThrough) {
     EndoscopicScene scene(tube(), kWvc, kRaw);
     OffscreenView view(scene.renderer(), kSide, kSide);

@@ -62,13 +62,6 @@ public:
     vtkSetClampMacro(StepFraction, double, 0.05, 2.0);
     vtkGetMacro(StepFraction, double);
 
-    /// 0 (default): the input is the raw CT, transparent wherever the distance field is >= 1.
-    /// D > 0: the input is a filtered copy (WallSmoothing) known transparent only where the
-    /// distance field is >= D; skips then stop one voxel diagonal plus D voxels from the wall
-    /// (instead of half a diagonal), so skipping still never changes the image.
-    vtkSetClampMacro(ClampedDistance, double, 0.0, 16.0);
-    vtkGetMacro(ClampedDistance, double);
-
     void Render(vtkRenderer* renderer, vtkVolume* volume) override;
     void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -90,7 +83,6 @@ private:
     bool Skipping = true;
     bool GradientTexture = true;
     double StepFraction = 0.5;
-    double ClampedDistance = 0.0;
     vtkImageData* DistanceField = nullptr; // reference counted by hand (vtkSetObject style)
     std::unique_ptr<RayCastTextures> textures_;
     vtkOpenGLQuadHelper* quad_ = nullptr;

@@ -33,7 +33,6 @@ std::optional<WallSmoothingPreset> parseWallSmoothingPreset(const std::string& n
 /// slices get the z smoothing that removes their terraces, thin ones less). It keeps the
 /// partial-volume values that place the wall between voxels (an edge-stopping filter such as a
 /// bilateral one pushes them to either side and the wall snaps to the voxel grid in steps).
-/// Where a distance field is given only the voxels near the wall change (see apply()).
 struct WallSmoothingKernel {
     double sigmaVoxels = 0; ///< 0: the preset is Off
     int passes = 0;         ///< 0: Off
@@ -46,20 +45,19 @@ public:
     /// The HU value that lumen voxels far from the wall are clamped to at most (the transfer
     /// functions' transparent level): see apply().
     static constexpr std::int16_t kLumenCeilingHu = -600;
-    /// Lumen voxels whose distance-field value is at least this are clamped (the mapper's
-    /// DistanceFieldRayCastMapper::SetClampedDistance on a filtered CT).
+    /// Lumen voxels whose distance-field value is at least this are clamped. The mapper's
+    /// skips keep every skipped sample half a voxel diagonal from the wall voxels, so the
+    /// voxels it interpolates there are wall voxels (a small weight), the first lumen layer
+    /// (partial volume, raw or filtered alike) and, beyond, clamped lumen: a skipped sample of
+    /// the filtered CT is as transparent as one of the raw CT (test_mapper_render and
+    /// test_mapper_phantom compare skipping on and off for every preset).
     static constexpr int kClampedDistance = 2;
-
-    /// Voxels on either side of the lumen boundary that change where a distance field is
-    /// given: the rendered wall, and the central differences that shade it, lie within.
-    static constexpr int kBandVoxels = 4;
 
     /// Filters `hu` (x fastest, dims[0] x dims[1] x dims[2]) with `preset`'s kernel, on
     /// std::thread::hardware_concurrency() threads. With a distance field on the same grid
-    /// (`distance`, voxels to the wall, 0 in the wall) only the voxels within kBandVoxels of the
-    /// lumen boundary change (much less work than the whole volume), and every voxel with
-    /// distance >= kClampedDistance ends at most kLumenCeilingHu, so that skipped samples stay
-    /// exactly transparent. Off leaves `hu` untouched.
+    /// (`distance`, voxels to the wall, 0 in the wall) every voxel with distance >=
+    /// kClampedDistance ends at most kLumenCeilingHu, so that skipped samples stay transparent.
+    /// Off leaves `hu` untouched.
     static void apply(std::int16_t* hu, const std::array<int, 3>& dims, WallSmoothingPreset preset,
                       const std::uint8_t* distance = nullptr);
 };
