@@ -13,6 +13,7 @@ const char* ServerOptions::usage() {
            "                  [--tls-cert CERT.pem --tls-key KEY.pem]\n"
            "                  [--viewer-codec CODEC] [--viewer-size full|half|auto]\n"
            "                  [--max-connections N] [--max-connections-per-address N]\n"
+           "                  [--wall-smoothing off|low|standard|high]\n"
            "Serves a prepared study to wvc clients. Listens on 127.0.0.1 unless --listen\n"
            "names an address; --port 0 (default) picks a free port. Prints one line\n"
            "'listening on ADDR:PORT token T' when ready; stops on SIGINT/SIGTERM.\n"
@@ -71,6 +72,8 @@ ServerOptions ServerOptions::parse(const std::vector<std::string>& args) {
     app.add_option("--viewer-size", viewerSize);
     app.add_option("--max-connections", maxConnections);
     app.add_option("--max-connections-per-address", maxPerAddress);
+    std::string smoothing;
+    app.add_option("--wall-smoothing", smoothing);
     app.add_option("study", o.studyDir);
     cli::Wording wording;
     wording.usage = usage();
@@ -90,6 +93,13 @@ ServerOptions ServerOptions::parse(const std::vector<std::string>& args) {
         o.maxConnections = parseCap("--max-connections", maxConnections);
     if (app.count("--max-connections-per-address"))
         o.maxConnectionsPerAddress = parseCap("--max-connections-per-address", maxPerAddress);
+    if (app.count("--wall-smoothing")) {
+        const auto preset = parseWallSmoothingPreset(smoothing);
+        if (!preset)
+            throw InputError("--wall-smoothing needs off, low, standard or high, not '" +
+                             smoothing + "'");
+        o.wallSmoothing = *preset;
+    }
     if (o.studyDir.empty())
         throw InputError("no study folder given (see --help)");
     if (o.tlsCert.empty() != o.tlsKey.empty())

@@ -2,6 +2,8 @@
 /// @file ServerOptions.h
 /// @brief The command line of wvc-server.
 
+#include "wvc/rendering/WallSmoothing.h"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -21,7 +23,9 @@ struct ServerOptions {
     std::optional<std::uint8_t> viewerSize;      ///< frame size mode every new viewer gets
     std::optional<int> maxConnections;           ///< open connections in all (0: no cap)
     std::optional<int> maxConnectionsPerAddress; ///< open connections from one address (0: none)
-    bool help = false;                           ///< -h/--help: parse() printed the usage
+    /// --wall-smoothing: the endoscopic frames' wall smoothing (default standard).
+    WallSmoothingPreset wallSmoothing = WallSmoothingPreset::Standard;
+    bool help = false; ///< -h/--help: parse() printed the usage
 
     static ServerOptions parse(const std::vector<std::string>& args);
     static const char* usage();

@@ -100,8 +100,10 @@ int run(int argc, char** argv) {
     // with one line, rather than answer every viewer's command with an error. The probe is
     // shown to no one, so the reading is attached after it.
     wvc::ServerFindings findings(options.studyDir, study);
-    wvc::RenderWorker worker([&study, &findings, &reading] {
-        auto source = std::make_unique<wvc::StudyFrameSource>(study);
+    const wvc::WallSmoothingPreset smoothing = options.wallSmoothing;
+    wvc::RenderWorker worker([&study, &findings, &reading, smoothing] {
+        auto source = std::make_unique<wvc::StudyFrameSource>(
+            study, wvc::StudyFrameSource::MapperKind::Wvc, smoothing);
         source->setMarks(findings.marks());
         source->render(wvc::NavigationState{}, wvc::FrameSize::Half, wvc::ViewType::Endoscopic);
         source->setReading(&reading);

@@ -89,8 +89,10 @@ vtkSmartPointer<vtkImageData> EndoscopicScene::smoothedCt(vtkImageData* displayC
     smoothed->DeepCopy(displayCt);
     int dims[3];
     smoothed->GetDimensions(dims);
-    WallSmoothing::apply(static_cast<std::int16_t*>(smoothed->GetScalarPointer()),
-                         {dims[0], dims[1], dims[2]}, preset, distanceOnGrid(displayCt, distance));
+    WallSmoothing::apply(
+        static_cast<std::int16_t*>(smoothed->GetScalarPointer()), {dims[0], dims[1], dims[2]},
+        {smoothed->GetSpacing()[0], smoothed->GetSpacing()[1], smoothed->GetSpacing()[2]}, preset,
+        distanceOnGrid(displayCt, distance));
     return smoothed;
 }
 

@@ -57,9 +57,10 @@ float markerSizeFor(int side) {
 }
 } // namespace
 
-StudyFrameSource::StudyFrameSource(const Study& study, MapperKind mapper)
+StudyFrameSource::StudyFrameSource(const Study& study, MapperKind mapper,
+                                   WallSmoothingPreset smoothing)
     : study_(study), camera_(study.path), slices_(study),
-      endoscopic_(std::make_unique<EndoscopicScene>(study, mapper)),
+      endoscopic_(std::make_unique<EndoscopicScene>(study, mapper, smoothing)),
       overview_(std::make_unique<OverviewScene>(study)), canvas_(std::make_unique<ViewCanvas>()) {
     if (study.path.size() < 2)
         throw InputError("the study has fewer than two camera positions");

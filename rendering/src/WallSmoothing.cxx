@@ -59,8 +59,9 @@ short toHu(float v) {
 }
 
 /// The x pass, then the y pass, of one z-slice (in place).
-void filterSliceXY(short* slice, int nx, int ny, const Taps& taps, std::vector<float>& scratch) {
-    const int r = taps.radius;
+void filterSliceXY(short* slice, int nx, int ny, const Taps& tx, const Taps& ty,
+                   std::vector<float>& scratch) {
+    const int r = std::max(tx.radius, ty.radius);
     const size_t nxy = size_t(nx) * size_t(ny);
     scratch.resize(2 * nxy + size_t(nx + 2 * r));
     float* plane = scratch.data(); // after the x pass
@@ -71,14 +72,14 @@ void filterSliceXY(short* slice, int nx, int ny, const Taps& taps, std::vector<f
         const short* src = slice + size_t(j) * nx;
         for (int i = -r; i < nx + r; ++i)
             padded[i + r] = float(src[std::clamp(i, 0, nx - 1)]);
-        for (int t = 0; t <= 2 * r; ++t)
-            rows[t] = padded + t;
-        filterRow(rows, taps, nx, plane + size_t(j) * nx);
+        for (int t = 0; t <= 2 * tx.radius; ++t)
+            rows[t] = padded + (r - tx.radius) + t;
+        filterRow(rows, tx, nx, plane + size_t(j) * nx);
     }
     for (int j = 0; j < ny; ++j) {
-        for (int t = 0; t <= 2 * r; ++t)
-            rows[t] = plane + size_t(std::clamp(j + t - r, 0, ny - 1)) * nx;
-        filterRow(rows, taps, nx, out + size_t(j) * nx);
+        for (int t = 0; t <= 2 * ty.radius; ++t)
+            rows[t] = plane + size_t(std::clamp(j + t - ty.radius, 0, ny - 1)) * nx;
+        filterRow(rows, ty, nx, out + size_t(j) * nx);
     }
     for (size_t v = 0; v < nxy; ++v)
         slice[v] = toHu(out[v]);
@@ -157,28 +158,36 @@ WallSmoothingKernel wallSmoothingKernel(WallSmoothingPreset preset) {
     case WallSmoothingPreset::Off:
         return {};
     case WallSmoothingPreset::Low:
-        return {0.6, 1};
+        return {0.6, 0.9, 1.5, 1};
     case WallSmoothingPreset::High:
-        return {1.3, 1};
+        return {1.3, 1.9, 3.3, 1};
     case WallSmoothingPreset::Standard:
         break;
     }
-    return {0.9, 1};
+    return {0.9, 1.3, 2.3, 1};
+}
+
+double WallSmoothingKernel::sigmaAlong(double spacingMm, bool alongZ) const {
+    const double cap = alongZ ? maxSigmaZMm : maxSigmaMm;
+    return spacingMm > 0.0 ? std::min(sigmaVoxels, cap / spacingMm) : sigmaVoxels;
 }
 
 void WallSmoothing::apply(std::int16_t* hu, const std::array<int, 3>& dims,
-                          WallSmoothingPreset preset, const std::uint8_t* distance) {
+                          const std::array<double, 3>& spacingMm, WallSmoothingPreset preset,
+                          const std::uint8_t* distance) {
     const WallSmoothingKernel kernel = wallSmoothingKernel(preset);
     if (kernel.passes <= 0 || !hu || dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
         return;
-    const Taps taps = spatialTaps(kernel.sigmaVoxels);
+    const Taps tx = spatialTaps(kernel.sigmaAlong(spacingMm[0], false));
+    const Taps ty = spatialTaps(kernel.sigmaAlong(spacingMm[1], false));
+    const Taps tz = spatialTaps(kernel.sigmaAlong(spacingMm[2], true));
     const size_t nxy = size_t(dims[0]) * size_t(dims[1]);
     for (int pass = 0; pass < kernel.passes; ++pass) {
         parallelFor(dims[2], [&](int k, std::vector<float>& scratch) {
-            filterSliceXY(hu + size_t(k) * nxy, dims[0], dims[1], taps, scratch);
+            filterSliceXY(hu + size_t(k) * nxy, dims[0], dims[1], tx, ty, scratch);
         });
         parallelFor(dims[1], [&](int j, std::vector<float>& scratch) {
-            filterColumnZ(hu, dims, j, taps, scratch);
+            filterColumnZ(hu, dims, j, tz, scratch);
         });
     }
     if (distance)

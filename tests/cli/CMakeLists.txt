@@ -11,8 +11,8 @@ if(TARGET wvc_client AND TARGET wvc_phantom AND TARGET wvc-bench)
       ${CMAKE_SOURCE_DIR}/app/server/ServerOptions.cxx
       ${CMAKE_SOURCE_DIR}/app/client/HeadlessOptions.cxx
       ${CMAKE_SOURCE_DIR}/bench/BenchOptions.cxx ${CMAKE_SOURCE_DIR}/bench/PaperBenchLink.cxx
-    LIBS wvc_cli wvc_client wvc_protocol wvc_codecs wvc_phantom Qt5::Core Qt5::Network
-      GTest::gtest_main)
+    LIBS wvc_cli wvc_client wvc_protocol wvc_codecs wvc_phantom wvc_rendering Qt5::Core
+      Qt5::Network GTest::gtest_main)
   target_include_directories(test_program_options PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${CMAKE_SOURCE_DIR}/app/prepare ${CMAKE_SOURCE_DIR}/app/render
     ${CMAKE_SOURCE_DIR}/app/server ${CMAKE_SOURCE_DIR}/app/client ${CMAKE_SOURCE_DIR}/bench)

@@ -17,10 +17,17 @@ std::string errorOf(const std::vector<std::string>& args) {
 }
 
 TEST(ServerOptions, EveryOptionIsParsed) {
-    const ServerOptions o = ServerOptions::parse(
-        {"--listen", "0.0.0.0", "study", "--port", "4242", "--token", "secret", "--tls-cert",
-         "c.pem", "--tls-key", "k.pem", "--viewer-codec", "png", "--viewer-size", "half",
-         "--max-connections", "500", "--max-connections-per-address", "0"});
+    const ServerOptions o = ServerOptions::parse({"--listen", "0.0.0.0",
+                                                  "study",    "--port",
+                                                  "4242",     "--token",
+                                                  "secret",   "--tls-cert",
+                                                  "c.pem",    "--tls-key",
+                                                  "k.pem",    "--viewer-codec",
+                                                  "png",      "--viewer-size",
+                                                  "half",     "--max-connections",
+                                                  "500",      "--max-connections-per-address",
+                                                  "0",        "--wall-smoothing",
+                                                  "high"});
     EXPECT_EQ(o.studyDir, "study");
     EXPECT_EQ(o.listen, "0.0.0.0");
     EXPECT_EQ(o.port, 4242);
@@ -31,6 +38,7 @@ TEST(ServerOptions, EveryOptionIsParsed) {
     EXPECT_EQ(o.viewerSize, static_cast<std::uint8_t>(*wvc::protocol::parseFrameSizeMode("half")));
     EXPECT_EQ(o.maxConnections, 500);
     EXPECT_EQ(o.maxConnectionsPerAddress, 0);
+    EXPECT_EQ(o.wallSmoothing, wvc::WallSmoothingPreset::High);
     EXPECT_FALSE(o.help);
 }
 
@@ -43,6 +51,7 @@ TEST(ServerOptions, Defaults) {
     EXPECT_FALSE(o.viewerSize);
     EXPECT_FALSE(o.maxConnections); // the server's own defaults (ServerLimits) hold
     EXPECT_FALSE(o.maxConnectionsPerAddress);
+    EXPECT_EQ(o.wallSmoothing, wvc::WallSmoothingPreset::Standard);
 }
 
 TEST(ServerOptions, HelpPrintsTheUsage) {
@@ -62,6 +71,8 @@ TEST(ServerOptions, MistakesInItsOwnWords) {
               "--viewer-codec needs one of raw zlib png jpeg fs fs-png ccc ccc-zlib, not 'gif'");
     EXPECT_EQ(errorOf({"s", "--viewer-size", "big"}),
               "--viewer-size needs full, half or auto, not 'big'");
+    EXPECT_EQ(errorOf({"s", "--wall-smoothing", "medium"}),
+              "--wall-smoothing needs off, low, standard or high, not 'medium'");
     EXPECT_EQ(errorOf({"s", "--tls-cert", "c.pem"}),
               "--tls-cert and --tls-key must be given together");
     EXPECT_EQ(errorOf({"s", "--token", std::string(257, 't')}), "--token is longer than 256 bytes");

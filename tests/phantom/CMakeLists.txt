@@ -4,6 +4,7 @@ if(NOT TARGET wvc_phantom)
 endif()
 wvc_add_test(NAME test_phantom LABEL unit TIMEOUT 120
   SOURCES test_phantom_anatomy.cxx test_phantom_generate.cxx test_phantom_files.cxx
+    test_phantom_artefacts.cxx
   LIBS wvc_phantom GTest::gtest_main)
 # The anatomy tests look at the private builder of the colon.
 target_include_directories(test_phantom PRIVATE ${CMAKE_SOURCE_DIR}/phantom/src)

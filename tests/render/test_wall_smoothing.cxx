@@ -16,6 +16,7 @@ using namespace wvc;
 namespace {
 
 constexpr std::array<int, 3> kDims{48, 40, 36};
+constexpr std::array<double, 3> kSpacing{0.8, 0.8, 1.0}; ///< fine enough for no cap
 
 size_t at(int i, int j, int k) {
     return (size_t(k) * kDims[1] + j) * kDims[0] + i;
@@ -65,7 +66,7 @@ double crossing(const std::vector<std::int16_t>& v, int j, int k) {
 TEST(WallSmoothing, OffLeavesTheVolumeUntouched) {
     auto v = noisyVolume(40, 60, 1);
     const auto before = v;
-    WallSmoothing::apply(v.data(), kDims, WallSmoothingPreset::Off);
+    WallSmoothing::apply(v.data(), kDims, kSpacing, WallSmoothingPreset::Off);
     EXPECT_EQ(v, before);
 }
 
@@ -74,7 +75,7 @@ TEST(WallSmoothing, PresetsReduceNoiseInFlatTissueMoreTheStrongerTheyAre) {
     for (auto preset :
          {WallSmoothingPreset::Low, WallSmoothingPreset::Standard, WallSmoothingPreset::High}) {
         auto v = noisyVolume(40, 60, 2);
-        WallSmoothing::apply(v.data(), kDims, preset);
+        WallSmoothing::apply(v.data(), kDims, kSpacing, preset);
         const double sd = deviation(v);
         EXPECT_LT(sd, last) << wallSmoothingPresetName(preset);
         last = sd;
@@ -87,7 +88,7 @@ TEST(WallSmoothing, KeepsTheAirToTissueEdgeInPlace) {
          {WallSmoothingPreset::Low, WallSmoothingPreset::Standard, WallSmoothingPreset::High}) {
         auto v = stepVolume(20);
         const double before = crossing(v, 20, 18);
-        WallSmoothing::apply(v.data(), kDims, preset);
+        WallSmoothing::apply(v.data(), kDims, kSpacing, preset);
         EXPECT_NEAR(crossing(v, 20, 18), before, 0.1) << wallSmoothingPresetName(preset);
         EXPECT_LE(v[at(10, 20, 18)], -990); // deep air stays air
         EXPECT_GE(v[at(30, 20, 18)], 30);   // deep tissue stays tissue
@@ -105,7 +106,7 @@ TEST(WallSmoothing, LumenVoxelsFarFromTheWallEndTransparent) {
     for (int k = 0; k < kDims[2]; ++k)
         for (int j = 0; j < kDims[1]; ++j)
             v[at(19, j, k)] = -200; // the partial-volume layer next to the wall
-    WallSmoothing::apply(v.data(), kDims, WallSmoothingPreset::Standard, distance.data());
+    WallSmoothing::apply(v.data(), kDims, kSpacing, WallSmoothingPreset::Standard, distance.data());
     for (size_t n = 0; n < v.size(); ++n)
         if (distance[n] >= WallSmoothing::kClampedDistance)
             ASSERT_LE(v[n], WallSmoothing::kLumenCeilingHu) << "voxel " << n;
@@ -127,8 +128,16 @@ TEST(WallSmoothing, SlicesStepsOnAnObliqueWallShrink) {
         return worst;
     };
     const double before = steps(v);
-    WallSmoothing::apply(v.data(), kDims, WallSmoothingPreset::Standard);
+    WallSmoothing::apply(v.data(), kDims, kSpacing, WallSmoothingPreset::Standard);
     EXPECT_LT(steps(v), before);
+}
+
+TEST(WallSmoothing, SigmaFollowsTheGridUpToACapInMillimetres) {
+    const WallSmoothingKernel k = wallSmoothingKernel(WallSmoothingPreset::Standard);
+    EXPECT_DOUBLE_EQ(k.sigmaAlong(0.7, false), k.sigmaVoxels);      // fine voxels: in voxels
+    EXPECT_DOUBLE_EQ(k.sigmaAlong(2.0, true), k.sigmaVoxels);       // 2 mm slices too
+    EXPECT_DOUBLE_EQ(k.sigmaAlong(2.8, false), k.maxSigmaMm / 2.8); // coarse: capped
+    EXPECT_DOUBLE_EQ(k.sigmaAlong(5.0, true), k.maxSigmaZMm / 5.0);
 }
 
 TEST(WallSmoothing, NamesRoundTrip) {

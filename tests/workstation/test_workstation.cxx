@@ -375,6 +375,34 @@ private slots:
         QCOMPARE(QFileInfo(seq + "/frame_00020.png").lastModified(), before);
     }
 
+    void wallSmoothingChangesLiveAndPersists() {
+        QCOMPARE(window_->wallSmoothing(), WallSmoothingPreset::Standard); // the default
+        window_->navigation()->jumpTo(30);
+        window_->endoscopicWidget()->renderNow();
+        const QImage standard = window_->endoscopicWidget()->grabFramebuffer();
+        const QImage composedStandard =
+            window_->exporter()->composedFrame(FrameSize::Half, ViewType::Endoscopic, false);
+        auto* off = window_->findChild<QAction*>("smoothing-off");
+        QVERIFY(off);
+        off->trigger();
+        QCOMPARE(window_->wallSmoothing(), WallSmoothingPreset::Off);
+        QCOMPARE(QSettings().value("wallSmoothing").toString(), QString("off"));
+        QVERIFY(off->isChecked());
+        QVERIFY2(window_->endoscopicWidget()->grabFramebuffer() != standard,
+                 "the raw CT renders another wall");
+        QVERIFY2(window_->exporter()->composedFrame(FrameSize::Half, ViewType::Endoscopic, false) !=
+                     composedStandard,
+                 "and so do the composed frames viewers get");
+        {
+            WorkstationWindow restarted; // a new start restores the choice
+            QCOMPARE(restarted.wallSmoothing(), WallSmoothingPreset::Off);
+        }
+        window_->setWallSmoothing(WallSmoothingPreset::Standard);
+        QCOMPARE(window_->endoscopicWidget()->grabFramebuffer(), standard);
+        QCOMPARE(window_->exporter()->composedFrame(FrameSize::Half, ViewType::Endoscopic, false),
+                 composedStandard);
+    }
+
     void endoscopicLookChangesLiveAndPersists() {
         window_->navigation()->jumpTo(30);
         window_->endoscopicWidget()->renderNow();

@@ -34,6 +34,7 @@ FrameSource* SnapshotExporter::frameSource() {
         frameSource_ = std::make_unique<StudyFrameSource>(window_->views()->study());
         frameSource_->setReading(reading_);
         setTransferFunctionPreset(look_);
+        setWallSmoothing(smoothing_);
     }
     return frameSource_.get();
 }
@@ -42,6 +43,12 @@ void SnapshotExporter::setTransferFunctionPreset(TransferFunctionPreset preset) 
     look_ = preset;
     if (frameSource_)
         applyTransferFunctionPreset(*frameSource_->endoscopic().volume()->GetProperty(), preset);
+}
+
+void SnapshotExporter::setWallSmoothing(WallSmoothingPreset preset) {
+    smoothing_ = preset;
+    if (frameSource_)
+        frameSource_->endoscopic().setWallSmoothing(preset);
 }
 
 void SnapshotExporter::setReading(StudyReading* reading) {

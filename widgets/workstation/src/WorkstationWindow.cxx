@@ -71,6 +71,7 @@ WorkstationWindow::WorkstationWindow(QWidget* parent)
               : wl == "bone"  ? WindowLevelPreset::Bone
                               : WindowLevelPreset::Colon;
     restoreTransferFunctionPreset();
+    restoreWallSmoothing();
     connect(navigation_, &NavigationController::stateChanged, this, &WorkstationWindow::refresh);
     connect(navigation_, &NavigationController::passedOver, this, [this](int cameras) {
         statusBar()->showMessage(
@@ -321,6 +322,7 @@ void WorkstationWindow::showStudy(std::shared_ptr<const Study> study, const QStr
     views_ = std::make_unique<StudyViews>(std::move(study));
     views_->slices().setPreset(preset_);
     applyTransferFunctionPreset(*views_->endoscopic().volume()->GetProperty(), look_);
+    views_->endoscopic().setWallSmoothing(smoothing_);
     studyFolder_ = folder;
     reading_->open(views_->study(), folder);
     exporter_->setReading(reading_->reading());

@@ -21,6 +21,7 @@ namespace wvc {
 
 namespace {
 const char* const kLookKey = "transferFunction";
+const char* const kSmoothingKey = "wallSmoothing";
 constexpr int kWelcomeWidth = 460; ///< the "no study open" panel, pixels
 } // namespace
 
@@ -76,6 +77,40 @@ void WorkstationWindow::buildLookMenu(QMenu* view) {
         a->setShortcut(QKeySequence(Qt::CTRL + Qt::Key_1 + i));
         lookActions_->addAction(a);
     }
+    buildSmoothingMenu(looks);
+}
+
+void WorkstationWindow::buildSmoothingMenu(QMenu* looks) {
+    looks->addSeparator();
+    smoothingActions_ = new QActionGroup(this);
+    for (int i = 0; i < kWallSmoothingPresetCount; ++i) {
+        const auto preset = static_cast<WallSmoothingPreset>(i);
+        QAction* a = looks->addAction(tr(wallSmoothingPresetTitle(preset)), this,
+                                      [this, preset] { setWallSmoothing(preset); });
+        a->setCheckable(true);
+        a->setData(i);
+        a->setObjectName(QString("smoothing-") + wallSmoothingPresetName(preset));
+        smoothingActions_->addAction(a);
+    }
+}
+
+void WorkstationWindow::setWallSmoothing(WallSmoothingPreset preset) {
+    smoothing_ = preset;
+    QSettings().setValue(kSmoothingKey, wallSmoothingPresetName(preset));
+    if (smoothingActions_)
+        for (QAction* a : smoothingActions_->actions())
+            a->setChecked(a->data().toInt() == static_cast<int>(preset));
+    exporter_->setWallSmoothing(preset); // the composed frames and the viewers
+    if (views_) {
+        views_->endoscopic().setWallSmoothing(preset);
+        endoscopic_->renderNow();
+    }
+}
+
+void WorkstationWindow::restoreWallSmoothing() {
+    setWallSmoothing(
+        parseWallSmoothingPreset(QSettings().value(kSmoothingKey).toString().toStdString())
+            .value_or(WallSmoothingPreset::Standard));
 }
 
 void WorkstationWindow::setTransferFunctionPreset(TransferFunctionPreset preset) {

@@ -42,7 +42,10 @@ public:
 
     /// Keeps a reference to `study`, which must outlive it. Throws InputError when the study
     /// lacks a CT, surface or camera positions.
-    explicit StudyFrameSource(const Study& study, MapperKind mapper = MapperKind::Wvc);
+    /// `smoothing`: the endoscopic view's wall smoothing (EndoscopicScene); later through
+    /// endoscopic().setWallSmoothing().
+    explicit StudyFrameSource(const Study& study, MapperKind mapper = MapperKind::Wvc,
+                              WallSmoothingPreset smoothing = WallSmoothingPreset::Standard);
     ~StudyFrameSource() override;
     StudyFrameSource(const StudyFrameSource&) = delete;
     StudyFrameSource& operator=(const StudyFrameSource&) = delete;

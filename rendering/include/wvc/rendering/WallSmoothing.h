@@ -33,9 +33,15 @@ std::optional<WallSmoothingPreset> parseWallSmoothingPreset(const std::string& n
 /// slices get the z smoothing that removes their terraces, thin ones less). It keeps the
 /// partial-volume values that place the wall between voxels (an edge-stopping filter such as a
 /// bilateral one pushes them to either side and the wall snaps to the voxel grid in steps).
+/// On coarse grids (voxels over about 1.4 mm, slices over about 2.5 mm) a sigma in voxels
+/// would blur away folds, so it is capped in millimetres, in-plane and along z.
 struct WallSmoothingKernel {
     double sigmaVoxels = 0; ///< 0: the preset is Off
+    double maxSigmaMm = 0;  ///< cap along x and y
+    double maxSigmaZMm = 0; ///< cap along z
     int passes = 0;         ///< 0: Off
+    /// The sigma along an axis of `spacingMm` (x and y: `alongZ` false), in voxels.
+    double sigmaAlong(double spacingMm, bool alongZ) const;
 };
 WallSmoothingKernel wallSmoothingKernel(WallSmoothingPreset preset);
 
@@ -58,7 +64,8 @@ public:
     /// (`distance`, voxels to the wall, 0 in the wall) every voxel with distance >=
     /// kClampedDistance ends at most kLumenCeilingHu, so that skipped samples stay transparent.
     /// Off leaves `hu` untouched.
-    static void apply(std::int16_t* hu, const std::array<int, 3>& dims, WallSmoothingPreset preset,
+    static void apply(std::int16_t* hu, const std::array<int, 3>& dims,
+                      const std::array<double, 3>& spacingMm, WallSmoothingPreset preset,
                       const std::uint8_t* distance = nullptr);
 };
 

@@ -6,6 +6,7 @@
 
 #include "wvc/core/FrameLayout.h"
 #include "wvc/rendering/TransferFunctionPreset.h"
+#include "wvc/rendering/WallSmoothing.h"
 
 #include <QObject>
 #include <QString>
@@ -47,6 +48,8 @@ public:
     void resetFrameSource();
     /// The endoscopic look of the composed frames (and so of the viewers' frames).
     void setTransferFunctionPreset(TransferFunctionPreset preset);
+    /// The wall smoothing of the composed frames (and so of the viewers' frames).
+    void setWallSmoothing(WallSmoothingPreset preset);
     /// The reading the composed frames (exports, handheld viewers) count towards; nullptr:
     /// none. Not owned.
     void setReading(StudyReading* reading);
@@ -64,6 +67,7 @@ private:
     WorkstationWindow* window_;
     std::unique_ptr<StudyFrameSource> frameSource_;
     TransferFunctionPreset look_ = TransferFunctionPreset::ColonWall;
+    WallSmoothingPreset smoothing_ = WallSmoothingPreset::Standard;
     StudyReading* reading_ = nullptr;
 };
 

@@ -5,6 +5,7 @@
 
 #include "wvc/rendering/SliceViews.h"
 #include "wvc/rendering/TransferFunctionPreset.h"
+#include "wvc/rendering/WallSmoothing.h"
 #include "wvc/study/Study.h"
 #include "wvc/workstation/DicomSeriesChooser.h"
 
@@ -84,6 +85,10 @@ public:
     TransferFunctionPreset transferFunctionPreset() const { return look_; }
     /// Changes the look of the endoscopic view on screen, in exports and for viewers, live.
     void setTransferFunctionPreset(TransferFunctionPreset preset);
+    /// The endoscopic view's wall smoothing (View > Endoscopic look), persisted in QSettings.
+    WallSmoothingPreset wallSmoothing() const { return smoothing_; }
+    /// Filters the rendered wall again with `preset`, on screen, in exports and for viewers.
+    void setWallSmoothing(WallSmoothingPreset preset);
 
 signals:
     void studyOpened(const QString& folder);
@@ -114,6 +119,8 @@ private:
     void setPreset(WindowLevelPreset preset);
     void buildLookMenu(QMenu* view);
     void restoreTransferFunctionPreset(); ///< from QSettings, ColonWall by default
+    void buildSmoothingMenu(QMenu* looks);
+    void restoreWallSmoothing(); ///< from QSettings, Standard by default
     void buildReading();
     void buildReadingMenu(QMenu* menu);
     void lookAtRegion(const MissedRegion& region);
@@ -147,6 +154,8 @@ private:
     WindowLevelPreset preset_ = WindowLevelPreset::Colon;
     TransferFunctionPreset look_ = TransferFunctionPreset::ColonWall;
     QActionGroup* lookActions_ = nullptr;
+    WallSmoothingPreset smoothing_ = WallSmoothingPreset::Standard;
+    QActionGroup* smoothingActions_ = nullptr;
     QAction* playAction_ = nullptr;
     QWidget* welcome_ = nullptr; ///< the "no study open" panel over the endoscopic view
     QString openingPath_;        ///< what the progress dialog is preparing
