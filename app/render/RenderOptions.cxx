@@ -73,7 +73,8 @@ void checkComplete(RenderOptions& o, bool haveView, bool haveSize, bool haveFram
 const char* RenderOptions::usage() {
     return "usage: wvc-render STUDY --view endoscopic|cross|axial|coronal|sagittal|overview|"
            "composed --frames A:B --size WxH -o OUT_DIR [--main-view V] [--overlay] "
-           "[--no-skip] [--mapper wvc|vtk] [--direction forward|backward]";
+           "[--no-skip] [--mapper wvc|vtk] [--direction forward|backward] "
+           "[--wall-smoothing off|low|standard|high]";
 }
 
 RenderOptions RenderOptions::parse(const std::vector<std::string>& args) {
@@ -90,6 +91,8 @@ RenderOptions RenderOptions::parse(const std::vector<std::string>& args) {
     app.add_flag("!--no-skip", o.skipping);
     app.add_option("--mapper", mapper);
     app.add_option("--direction", direction);
+    std::string smoothing;
+    app.add_option("--wall-smoothing", smoothing);
     app.add_option("study", o.studyDir);
     cli::Wording wording;
     wording.usage = usage();
@@ -113,6 +116,13 @@ RenderOptions RenderOptions::parse(const std::vector<std::string>& args) {
         if (mapper != "wvc" && mapper != "vtk")
             throw InputError("--mapper must be wvc or vtk, got '" + mapper + "'");
         o.vtkMapper = mapper == "vtk";
+    }
+    if (app.count("--wall-smoothing")) {
+        const auto preset = parseWallSmoothingPreset(smoothing);
+        if (!preset)
+            throw InputError("--wall-smoothing must be off, low, standard or high, got '" +
+                             smoothing + "'");
+        o.wallSmoothing = *preset;
     }
     if (app.count("--direction")) {
         if (direction != "forward" && direction != "backward")

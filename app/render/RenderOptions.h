@@ -3,6 +3,7 @@
 /// @brief The command line of wvc-render.
 
 #include "wvc/core/FrameLayout.h"
+#include "wvc/rendering/WallSmoothing.h"
 
 #include <optional>
 #include <string>
@@ -24,6 +25,8 @@ struct RenderOptions {
     bool skipping = true;
     bool vtkMapper = false;
     int direction = 1;
+    /// --wall-smoothing: the endoscopic view's wall smoothing (default standard).
+    WallSmoothingPreset wallSmoothing = WallSmoothingPreset::Standard;
     bool help = false; ///< -h/--help: parse() printed the usage
 
     static RenderOptions parse(const std::vector<std::string>& args);

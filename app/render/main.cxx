@@ -40,8 +40,10 @@ void run(const wvc::RenderOptions& o) {
     std::filesystem::create_directories(o.outDir, ec);
     if (!std::filesystem::is_directory(o.outDir))
         throw wvc::IoError("cannot create the output folder " + o.outDir);
-    wvc::StudyFrameSource source(study, o.vtkMapper ? wvc::StudyFrameSource::MapperKind::VtkStock
-                                                    : wvc::StudyFrameSource::MapperKind::Wvc);
+    wvc::StudyFrameSource source(study,
+                                 o.vtkMapper ? wvc::StudyFrameSource::MapperKind::VtkStock
+                                             : wvc::StudyFrameSource::MapperKind::Wvc,
+                                 o.wallSmoothing);
     source.setSkipping(o.skipping);
     wvc::StudyReading reading(study, o.studyDir);
     source.setReading(&reading);
