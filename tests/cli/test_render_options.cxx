@@ -15,10 +15,10 @@ std::string errorOf(const std::vector<std::string>& args) {
 }
 
 TEST(RenderOptions, EveryOptionIsParsed) {
-    const RenderOptions o =
-        RenderOptions::parse({"study", "--view", "axial", "--frames", "2:5", "--size", "64x32",
-                              "-o", "out", "--main-view", "overview", "--overlay", "--no-skip",
-                              "--mapper", "vtk", "--direction", "backward"});
+    const RenderOptions o = RenderOptions::parse(
+        {"study", "--view", "axial", "--frames", "2:5", "--size", "64x32", "-o", "out",
+         "--main-view", "overview", "--overlay", "--no-skip", "--mapper", "vtk", "--direction",
+         "backward", "--wall-smoothing", "off"});
     EXPECT_EQ(o.studyDir, "study");
     EXPECT_FALSE(o.composed);
     EXPECT_EQ(o.view, wvc::ViewType::Axial);
@@ -32,6 +32,7 @@ TEST(RenderOptions, EveryOptionIsParsed) {
     EXPECT_FALSE(o.skipping);
     EXPECT_TRUE(o.vtkMapper);
     EXPECT_EQ(o.direction, -1);
+    EXPECT_EQ(o.wallSmoothing, wvc::WallSmoothingPreset::Off);
     EXPECT_FALSE(o.help);
 }
 
@@ -46,6 +47,7 @@ TEST(RenderOptions, DefaultsAndTheComposedFrame) {
     EXPECT_TRUE(o.skipping);
     EXPECT_FALSE(o.vtkMapper);
     EXPECT_EQ(o.direction, 1);
+    EXPECT_EQ(o.wallSmoothing, wvc::WallSmoothingPreset::Standard);
     EXPECT_EQ(RenderOptions::parse({"s", "--view", "composed", "--frames", "0:1", "-o", "o",
                                     "--size", "half", "--direction", "forward", "--mapper", "wvc"})
                   .frameSize,
@@ -79,6 +81,8 @@ TEST(RenderOptions, MistakesInItsOwnWords) {
     EXPECT_EQ(with({"--size", "64"}), "--size must be WxH (e.g. 480x480), got '64'");
     EXPECT_EQ(with({"--mapper", "foo"}), "--mapper must be wvc or vtk, got 'foo'");
     EXPECT_EQ(with({"--direction", "up"}), "--direction must be forward or backward, got 'up'");
+    EXPECT_EQ(with({"--wall-smoothing", "max"}),
+              "--wall-smoothing must be off, low, standard or high, got 'max'");
     EXPECT_EQ(errorOf({"--view", "axial"}), "missing the STUDY folder argument");
     EXPECT_EQ(errorOf({"s", "--frames", "0:1"}), "missing --view");
     EXPECT_EQ(errorOf({"s", "--view", "axial"}), "missing --frames A:B");
