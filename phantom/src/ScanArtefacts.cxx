@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace wvc {
@@ -118,9 +120,12 @@ void retruth(PhantomTruth& t, int nz, double sliceMm) {
 
 void ScanArtefacts::thickSlices(Phantom& phantom, double sliceMm, double thinSigmaMm) {
     const VolumeGrid g = gridOf(phantom.ct);
-    if (sliceMm < g.spacing.z - 1e-9)
-        throw InputError("--slice-mm must be at least the phantom's slice spacing (" +
-                         std::to_string(g.spacing.z) + " mm)");
+    if (sliceMm < g.spacing.z - 1e-9) {
+        char spacing[32];
+        std::snprintf(spacing, sizeof spacing, "%g", g.spacing.z);
+        throw InputError(std::string("--slice-mm must be at least the phantom's slice spacing (") +
+                         spacing + " mm)");
+    }
     const int nz = int(std::floor((g.nz - 1) * g.spacing.z / sliceMm + 1e-9)) + 1;
     // The thin volume is already blurred along z (thinSigmaMm); the added profile brings the
     // whole slice profile to a full width at half maximum of sliceMm.

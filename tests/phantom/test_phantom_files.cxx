@@ -158,7 +158,12 @@ TEST(PhantomFiles, ToolWritesSmallPhantomAndRefusesBadArguments) {
                          "-o x.nii.gz --seed -3",
                          "-o x.nii.gz --seed 12abc",
                          "-o x.mha",
-                         "-o x.nii.gz --bogus"};
+                         "-o x.nii.gz --bogus",
+                         "-o x.nii.gz --noise loud",
+                         "-o x.nii.gz --noise -5",
+                         "-o x.nii.gz --slice-mm 40",
+                         "-o x.nii.gz --quantize 0.5x",
+                         "-o x.nii.gz --size small --slice-mm 2"}; // thinner than the grid
     for (const char* args : bad) {
         SCOPED_TRACE(args);
         const ToolRun r = runPhantomTool(std::string(args), dir);
