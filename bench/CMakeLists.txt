@@ -13,3 +13,7 @@ endforeach()
 # Qt Gui draws the paper benchmark's plots (offscreen QGuiApplication).
 target_link_libraries(wvc-bench PRIVATE wvc_core wvc_cli nlohmann_json::nlohmann_json
   Threads::Threads Qt5::Gui)
+# `wvc-bench web`: the browser side's script and the puppeteer-core folder of the web tests.
+target_compile_definitions(wvc-bench PRIVATE
+  WVC_WEB_BENCH_SCRIPT="${CMAKE_SOURCE_DIR}/bench/WebBenchBrowser.mjs"
+  WVC_WEB_NODE_DEFAULT="${CMAKE_BINARY_DIR}/web-node")

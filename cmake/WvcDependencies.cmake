@@ -18,3 +18,5 @@ pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(DCMTK REQUIRED CONFIG) # Debian libdcmtk-dev: DICOM networking with a PACS (pacs/)
 find_package(CLI11 2 REQUIRED)   # Debian libcli11-dev: every program's options (app/cli)
+# Debian libqt5websockets5-dev: the browser viewer's socket (remote/server, --web-port).
+find_package(Qt5 5.12 REQUIRED COMPONENTS WebSockets)

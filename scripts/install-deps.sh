@@ -13,7 +13,13 @@ packages=(
   clang clang-format libclang-rt-14-dev
   imagemagick python3 python3-pil
   poppler-utils dicom3tools
+  libqt5websockets5-dev chromium
 )
+# The browser tests drive Debian's chromium with puppeteer-core from npm (scripts/web-test-deps.sh);
+# Node and npm come from Debian unless an npm is already there (another Node install).
+if ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

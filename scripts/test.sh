@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what it needs, builds, checks formatting, runs ctest under
-# Xvfb (labels: unit, render, remote, app, pacs). Extra arguments go to ctest (e.g. -L unit).
+# Xvfb (labels: unit, render, remote, app, pacs, web). Extra arguments go to ctest (e.g. -L unit).
 # It starts nothing itself: the pacs tests start a real Orthanc on 127.0.0.1 and stop it.
 #
 #   scripts/test.sh --sanitize address [ctest args]

@@ -13,6 +13,7 @@ const char* ServerOptions::usage() {
            "                  [--tls-cert CERT.pem --tls-key KEY.pem]\n"
            "                  [--viewer-codec CODEC] [--viewer-size full|half|auto]\n"
            "                  [--max-connections N] [--max-connections-per-address N]\n"
+           "                  [--web-port P]\n"
            "Serves a prepared study to wvc clients. Listens on 127.0.0.1 unless --listen\n"
            "names an address; --port 0 (default) picks a free port. Prints one line\n"
            "'listening on ADDR:PORT token T' when ready; stops on SIGINT/SIGTERM.\n"
@@ -21,16 +22,20 @@ const char* ServerOptions::usage() {
            "by default each viewer's own choice holds. Viewers may change both later.\n"
            "--max-connections (default 256) and --max-connections-per-address (default 32,\n"
            "two per viewer) cap the open connections; 0 is no cap. Behind a load balancer\n"
-           "every connection comes from its address: raise the second cap there.";
+           "every connection comes from its address: raise the second cap there.\n"
+           "--web-port P also serves the browser viewer for phones and tablets on port P of\n"
+           "the same address (0 picks a free one): the page over HTTP and the protocol over\n"
+           "WebSockets (https and wss with --tls-cert/--tls-key). Prints a second line\n"
+           "'web viewer at http://ADDR:P/#token=T' to open on the device.";
 }
 
 namespace {
 
-std::uint16_t parsePort(const std::string& text) {
+std::uint16_t parsePort(const std::string& text, const std::string& option = "--port") {
     char* end = nullptr;
     const long value = std::strtol(text.c_str(), &end, 10);
     if (text.empty() || *end != '\0' || value < 0 || value > 65535)
-        throw InputError("--port needs a number from 0 to 65535, not '" + text + "'");
+        throw InputError(option + " needs a number from 0 to 65535, not '" + text + "'");
     return static_cast<std::uint16_t>(value);
 }
 
@@ -59,11 +64,12 @@ std::uint8_t parseViewerSize(const std::string& text) {
 
 ServerOptions ServerOptions::parse(const std::vector<std::string>& args) {
     ServerOptions o;
-    std::string port, viewerCodec, viewerSize, maxConnections, maxPerAddress;
+    std::string port, webPort, viewerCodec, viewerSize, maxConnections, maxPerAddress;
     CLI::App app("wvc-server");
     cli::configure(app);
     app.add_option("--listen", o.listen);
     app.add_option("--port", port);
+    app.add_option("--web-port", webPort);
     app.add_option("--token", o.token);
     app.add_option("--tls-cert", o.tlsCert);
     app.add_option("--tls-key", o.tlsKey);
@@ -82,6 +88,8 @@ ServerOptions ServerOptions::parse(const std::vector<std::string>& args) {
     }
     if (app.count("--port"))
         o.port = parsePort(port);
+    if (app.count("--web-port"))
+        o.webPort = parsePort(webPort, "--web-port");
     if (app.count("--viewer-codec"))
         o.viewerCodec = parseViewerCodec(viewerCodec);
     if (app.count("--viewer-size"))

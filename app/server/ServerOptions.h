@@ -14,7 +14,8 @@ struct ServerOptions {
     std::string studyDir;
     std::string listen = "127.0.0.1";
     std::uint16_t port = 0;
-    std::string token; ///< empty: random per start
+    std::optional<std::uint16_t> webPort; ///< --web-port: the browser viewer's port
+    std::string token;                    ///< empty: random per start
     std::string tlsCert;
     std::string tlsKey;
     std::optional<std::uint8_t> viewerCodec;     ///< codec wire value every new viewer gets

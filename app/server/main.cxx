@@ -65,6 +65,7 @@ wvc::ServerConfig configFor(const wvc::ServerOptions& o, const wvc::Study& study
     wvc::ServerConfig config;
     config.listenAddress = o.listen;
     config.port = o.port;
+    config.webPort = o.webPort;
     config.token = o.token;
     config.tlsCertPath = o.tlsCert;
     config.tlsKeyPath = o.tlsKey;
@@ -125,6 +126,8 @@ int run(int argc, char** argv) {
         server.start();
         quitOnSignals(app);
         std::cout << server.readyLine() << std::endl;
+        if (server.webPort())
+            std::cout << server.webViewerLine() << std::endl;
         code = app.exec();
         server.stop();
         autosave.stop();

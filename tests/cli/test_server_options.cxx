@@ -17,10 +17,17 @@ std::string errorOf(const std::vector<std::string>& args) {
 }
 
 TEST(ServerOptions, EveryOptionIsParsed) {
-    const ServerOptions o = ServerOptions::parse(
-        {"--listen", "0.0.0.0", "study", "--port", "4242", "--token", "secret", "--tls-cert",
-         "c.pem", "--tls-key", "k.pem", "--viewer-codec", "png", "--viewer-size", "half",
-         "--max-connections", "500", "--max-connections-per-address", "0"});
+    const ServerOptions o = ServerOptions::parse({"--listen", "0.0.0.0",
+                                                  "study",    "--port",
+                                                  "4242",     "--token",
+                                                  "secret",   "--tls-cert",
+                                                  "c.pem",    "--tls-key",
+                                                  "k.pem",    "--viewer-codec",
+                                                  "png",      "--viewer-size",
+                                                  "half",     "--max-connections",
+                                                  "500",      "--max-connections-per-address",
+                                                  "0",        "--web-port",
+                                                  "8443"});
     EXPECT_EQ(o.studyDir, "study");
     EXPECT_EQ(o.listen, "0.0.0.0");
     EXPECT_EQ(o.port, 4242);
@@ -31,6 +38,7 @@ TEST(ServerOptions, EveryOptionIsParsed) {
     EXPECT_EQ(o.viewerSize, static_cast<std::uint8_t>(*wvc::protocol::parseFrameSizeMode("half")));
     EXPECT_EQ(o.maxConnections, 500);
     EXPECT_EQ(o.maxConnectionsPerAddress, 0);
+    EXPECT_EQ(o.webPort, 8443);
     EXPECT_FALSE(o.help);
 }
 
@@ -43,6 +51,7 @@ TEST(ServerOptions, Defaults) {
     EXPECT_FALSE(o.viewerSize);
     EXPECT_FALSE(o.maxConnections); // the server's own defaults (ServerLimits) hold
     EXPECT_FALSE(o.maxConnectionsPerAddress);
+    EXPECT_FALSE(o.webPort); // no browser viewer unless asked for
 }
 
 TEST(ServerOptions, HelpPrintsTheUsage) {
@@ -58,6 +67,8 @@ TEST(ServerOptions, MistakesInItsOwnWords) {
     EXPECT_EQ(errorOf({}), "no study folder given (see --help)");
     EXPECT_EQ(errorOf({"s", "--port", "70000"}),
               "--port needs a number from 0 to 65535, not '70000'");
+    EXPECT_EQ(errorOf({"s", "--web-port", "x"}),
+              "--web-port needs a number from 0 to 65535, not 'x'");
     EXPECT_EQ(errorOf({"s", "--viewer-codec", "gif"}),
               "--viewer-codec needs one of raw zlib png jpeg fs fs-png ccc ccc-zlib, not 'gif'");
     EXPECT_EQ(errorOf({"s", "--viewer-size", "big"}),

@@ -63,3 +63,7 @@ if(TARGET wvc-server AND TARGET wvc-client)
   set_tests_properties(test_server_client_e2e PROPERTIES FIXTURES_REQUIRED small_study)
   add_dependencies(test_server_client_e2e wvc-server wvc-client)
 endif()
+
+# The browser viewer's port: the page over HTTP, both channels over WebSockets, its limits.
+wvc_add_test(NAME test_server_web LABEL remote SOURCES test_server_web.cxx
+  LIBS wvc_server_test_support Qt5::WebSockets TIMEOUT 120)

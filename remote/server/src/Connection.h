@@ -1,8 +1,11 @@
 #pragma once
 /// @file Connection.h
-/// @brief Private: one accepted TCP (or TLS) connection on the network thread: incremental
-/// parsing with the protocol's limits, handshake, idle and stalled-send timeouts, a message
-/// rate limit, its place under the connection caps, and closing with a logged reason.
+/// @brief Private: one accepted connection on the network thread, over TCP, TLS or a
+/// WebSocket (ChannelSocket): incremental parsing with the protocol's limits, handshake, idle
+/// and stalled-send timeouts, a message rate limit, its place under the connection caps, and
+/// closing with a logged reason.
+
+#include "ChannelSocket.h"
 
 #include "wvc/protocol/MessageParser.h"
 #include "wvc/server/ConnectionAdmission.h"
@@ -14,9 +17,8 @@
 
 #include <deque>
 #include <functional>
+#include <memory>
 #include <string>
-
-class QTcpSocket;
 
 namespace wvc {
 
@@ -37,8 +39,8 @@ public:
     enum class Role { Pending, Rendering, Command };
 
     /// `ticket`: the connection's place under the caps, given back when it is destroyed.
-    Connection(QTcpSocket* socket, const ServerLimits& limits, ConnectionEvents& events,
-               std::function<void(const std::string&)> log,
+    Connection(std::unique_ptr<ChannelSocket> socket, const ServerLimits& limits,
+               ConnectionEvents& events, std::function<void(const std::string&)> log,
                ConnectionAdmission::Ticket ticket = {});
 
     void send(const protocol::Message& message);
@@ -69,10 +71,9 @@ public:
 
 private:
     void readAvailable();
-    void onBytesWritten(qint64 bytes);
-    void shutdownWrite();
+    void onBytesWritten();
     bool withinRate();
-    QTcpSocket* socket_;
+    std::unique_ptr<ChannelSocket> socket_;
     ServerLimits limits_;
     ConnectionEvents& events_;
     std::function<void(const std::string&)> log_;
@@ -86,20 +87,13 @@ private:
     std::uint32_t clientId_ = 0;
     bool closed_ = false;
     bool refusing_ = false; ///< a refusal is scheduled; the peer is not listened to
-    bool writeShutDown_ = false;
     std::string peer_;
     std::string peerAddress_;
     ConnectionAdmission::Ticket ticket_;
     std::int64_t bytesReceived_ = 0;     ///< all bytes read from the peer
     std::int64_t bytesQueued_ = 0;       ///< all bytes handed to the socket
-    std::int64_t bytesTaken_ = 0;        ///< of them, taken by the kernel
+    std::int64_t bytesTaken_ = 0;        ///< of them, taken by the kernel (wire bytes)
     std::deque<std::int64_t> frameEnds_; ///< bytesQueued_ at the end of each unsent frame
 };
-
-/// The peer's IP address of `socket` as text, IPv4-mapped IPv6 addresses as IPv4.
-std::string peerAddressOf(const QTcpSocket& socket);
-/// Sets keep-alive probing and TCP_USER_TIMEOUT on an accepted socket so that the kernel
-/// notices a peer that is gone without a word within about `deadPeerMs` (0: no change).
-void setDeadPeerDetection(qintptr descriptor, int deadPeerMs);
 
 } // namespace wvc

@@ -39,6 +39,17 @@ std::string StreamServer::readyLine() const {
     return "listening on " + address() + ":" + std::to_string(port()) + " token " + token();
 }
 
+std::uint16_t StreamServer::webPort() const {
+    return core_->webPort();
+}
+
+std::string StreamServer::webViewerLine() const {
+    if (!webPort())
+        return "";
+    return std::string("web viewer at ") + (tls() ? "https" : "http") + "://" +
+           core_->webAddress() + ":" + std::to_string(webPort()) + "/#token=" + token();
+}
+
 int StreamServer::clientCount() const {
     return core_->clientCount();
 }

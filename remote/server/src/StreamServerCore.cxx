@@ -1,5 +1,7 @@
 #include "StreamServerCore.h"
 
+#include "TcpChannelSocket.h"
+
 #include "wvc/core/Error.h"
 
 #include <QHostAddress>
@@ -57,6 +59,13 @@ StreamServerCore::StreamServerCore(ServerConfig config, RenderWorker& worker, QO
         config_.onBookmark);
     QObject::connect(listener_.get(), &QTcpServer::newConnection, owner_,
                      [this] { acceptPending(); });
+    if (config_.webPort)
+        web_ = std::make_unique<WebEndpoint>(
+            config_, admission_, owner_,
+            [this](std::unique_ptr<ChannelSocket> socket,
+                   std::optional<ConnectionAdmission::Ticket> ticket,
+                   const std::string& why) { adopt(std::move(socket), std::move(ticket), why); },
+            [this](const std::string& peer, const std::string& why) { noteOverCap(peer, why); });
 }
 
 StreamServerCore::~StreamServerCore() {
@@ -74,13 +83,26 @@ void StreamServerCore::start() {
     if (!listener_->listen(address, config_.port))
         throw IoError("cannot listen on " + config_.listenAddress + ":" +
                       std::to_string(config_.port) + ": " + listener_->errorString().toStdString());
+    if (web_) {
+        try {
+            web_->listen(address);
+        } catch (...) {
+            listener_->close();
+            throw;
+        }
+    }
     log("listening on " + this->address() + ":" + std::to_string(port()) + (tls() ? " (TLS)" : "") +
         ", " + std::to_string(worker_.cameraCount()) + " cameras");
+    if (web_)
+        log("web viewer on port " + std::to_string(web_->port()) +
+            (tls() ? " (https, wss)" : " (http, ws)"));
 }
 
 void StreamServerCore::stop() {
     stopping_ = true;
     listener_->close();
+    if (web_)
+        web_->close();
     while (!clients_.empty())
         endClient(clients_.begin()->first, "server shutting down");
     for (Connection* c : std::set<Connection*>(connections_))
@@ -111,27 +133,36 @@ void StreamServerCore::acceptPending() {
         std::string why;
         std::optional<ConnectionAdmission::Ticket> ticket =
             admission_.admit(peerAddressOf(*socket), &why);
-        auto* connection =
-            new Connection(socket, config_.limits, *this, config_.log,
-                           ticket ? std::move(*ticket) : ConnectionAdmission::Ticket{});
-        connection->setParent(owner_);
-        connections_.insert(connection);
-        if (stopping_)
-            connection->refuse(RefusalReason::ShuttingDown, "server shutting down");
-        else if (!ticket)
-            refuseOverCap(*connection, why);
-        else if (pendingConnections() > config_.limits.maxPendingConnections)
-            refuseOverCap(*connection, "too many connections in handshake");
+        adopt(std::make_unique<TcpChannelSocket>(socket, config_.limits), std::move(ticket), why);
     }
 }
 
-void StreamServerCore::refuseOverCap(Connection& c, const std::string& why) {
+void StreamServerCore::adopt(std::unique_ptr<ChannelSocket> socket,
+                             std::optional<ConnectionAdmission::Ticket> ticket,
+                             const std::string& why) {
+    auto* connection = new Connection(std::move(socket), config_.limits, *this, config_.log,
+                                      ticket ? std::move(*ticket) : ConnectionAdmission::Ticket{});
+    connection->setParent(owner_);
+    connections_.insert(connection);
+    if (stopping_)
+        connection->refuse(RefusalReason::ShuttingDown, "server shutting down");
+    else if (!ticket)
+        refuseOverCap(*connection, why);
+    else if (pendingConnections() > config_.limits.maxPendingConnections)
+        refuseOverCap(*connection, "too many connections in handshake");
+}
+
+void StreamServerCore::noteOverCap(const std::string& peer, const std::string& why) {
     // A connection flood must not flood the log as well: the 1st, 2nd, 4th, 8th ... refusal.
     ++refusedOverCaps_;
     const bool logIt = (refusedOverCaps_ & (refusedOverCaps_ - 1)) == 0;
     if (logIt)
         log("refused " + std::to_string(refusedOverCaps_) + " connection(s) over the caps so " +
-            "far; the last from " + c.peer() + ": " + why);
+            "far; the last from " + peer + ": " + why);
+}
+
+void StreamServerCore::refuseOverCap(Connection& c, const std::string& why) {
+    noteOverCap(c.peer(), why);
     c.refuse(RefusalReason::ServerFull, why, false);
 }
 

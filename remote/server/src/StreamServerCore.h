@@ -9,6 +9,7 @@
 #include "CommandProcessor.h"
 #include "Connection.h"
 #include "RenderScheduler.h"
+#include "WebEndpoint.h"
 
 #include "wvc/server/AuthFailureThrottle.h"
 #include "wvc/server/ConnectionAdmission.h"
@@ -36,6 +37,8 @@ public:
     std::uint16_t port() const;
     const std::string& token() const { return config_.token; }
     bool tls() const { return listener_->tls(); }
+    std::uint16_t webPort() const { return web_ ? web_->port() : 0; }
+    std::string webAddress() const { return web_ ? web_->address() : ""; }
     int clientCount() const { return static_cast<int>(clients_.size()); }
     /// Thread-safe snapshot of the connected viewers (see StreamServer::viewers).
     std::vector<ViewerStatus> viewers() const;
@@ -57,7 +60,13 @@ private:
         std::string name;
     };
     void acceptPending();
+    /// Every endpoint's accepted socket becomes a Connection here; no ticket: refused
+    /// at once as over the caps (`why`).
+    void adopt(std::unique_ptr<ChannelSocket> socket,
+               std::optional<ConnectionAdmission::Ticket> ticket, const std::string& why);
     void refuseOverCap(Connection& c, const std::string& why);
+    /// Counts a connection refused over the caps; logs the 1st, 2nd, 4th ... of them.
+    void noteOverCap(const std::string& peer, const std::string& why);
     void refuseToken(Connection& c);
     SessionSettings settingsFor(const protocol::Hello& hello) const;
     int pendingConnections() const;
@@ -78,6 +87,7 @@ private:
     AuthFailureThrottle tokenThrottle_;
     std::uint64_t refusedOverCaps_ = 0; ///< connections refused by admission_, for the log
     std::unique_ptr<ChannelListener> listener_;
+    std::unique_ptr<WebEndpoint> web_; ///< the browser viewer's port, when configured
     std::shared_ptr<RenderScheduler> scheduler_;
     std::unique_ptr<CommandProcessor> commands_;
     std::map<std::uint32_t, Client> clients_;

@@ -66,9 +66,12 @@ struct ViewerDefaults {
 struct ServerConfig {
     std::string listenAddress = "127.0.0.1"; ///< never 0.0.0.0 unless asked for
     std::uint16_t port = 0;                  ///< 0 picks a free port
-    std::string token;                       ///< empty: a random token per start
-    std::string tlsCertPath;                 ///< PEM; with tlsKeyPath switches to TLS
-    std::string tlsKeyPath;                  ///< PEM private key (RSA or EC)
+    /// The browser viewer's port (the page over HTTP, the protocol over WebSockets; https
+    /// and wss with TLS), on the same address; empty: none. 0 picks a free port.
+    std::optional<std::uint16_t> webPort;
+    std::string token;       ///< empty: a random token per start
+    std::string tlsCertPath; ///< PEM; with tlsKeyPath switches to TLS
+    std::string tlsKeyPath;  ///< PEM private key (RSA or EC)
     std::string serverName = "wvc-server";
     StudySummary study;
     ServerLimits limits;

@@ -36,6 +36,11 @@ public:
     bool tls() const;
     /// `listening on ADDR:PORT token T`
     std::string readyLine() const;
+    /// The browser viewer's port (0 when ServerConfig::webPort is empty).
+    std::uint16_t webPort() const;
+    /// `web viewer at http://ADDR:P/#token=T` (https with TLS); "" without a web port. The
+    /// token travels in the URL's fragment, which a browser sends to no server.
+    std::string webViewerLine() const;
     /// Sessions with a rendering channel right now.
     int clientCount() const;
     /// The connected viewers, by client id: codec, frame size, frames sent and their rate.

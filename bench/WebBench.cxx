@@ -1,0 +1,288 @@
+/// @file WebBench.cxx
+/// @brief `wvc-bench web --study DIR [--frames N] [--rounds R] [--codec C]`: the browser
+/// viewer (headless Chromium, bench/WebBenchBrowser.mjs) against the Qt headless client
+/// (wvc-client --headless), one after the other, in turns, against one wvc-server with a
+/// web port: the same server, study, codec, frame size and play length. Prints each
+/// round, the medians and the two acceptance figures of issue 16: browser fps / Qt fps
+/// (>= 0.9) and the median command-to-frame latency difference (<= 10 ms).
+
+#include "BenchRegistry.h"
+
+#include "wvc/cli/CommandLine.h"
+#include "wvc/core/Error.h"
+
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QRegularExpression>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace wvc::bench {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: wvc-bench web --study DIR [--frames N] [--rounds R] [--codec jpeg|png]\n"
+    "                     [--web-node DIR] [--json FILE]\n"
+    "The browser viewer (headless Chromium) and the Qt headless client in turns, R rounds\n"
+    "each (default 3), each playing N frames (default 60) from one wvc-server --web-port:\n"
+    "frames per second and the median wait from a play command to its first frame shown.\n"
+    "--web-node: the folder holding node_modules/puppeteer-core (scripts/web-test-deps.sh).";
+
+/// @brief `wvc-bench web` options.
+struct WebBenchOptions {
+    std::string studyDir;
+    int frames = 60;
+    int rounds = 3;
+    std::string codec = "jpeg";
+    std::string webNode = WVC_WEB_NODE_DEFAULT;
+    std::string json;
+    bool help = false;
+};
+
+int count(const std::string& option, const std::string& text, int lo, int hi) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || v < lo || v > hi)
+        throw InputError(option + " needs a number from " + std::to_string(lo) + " to " +
+                         std::to_string(hi) + ", not '" + text + "'");
+    return static_cast<int>(v);
+}
+
+WebBenchOptions parseOptions(int argc, char** argv) {
+    WebBenchOptions o;
+    std::string frames, rounds;
+    CLI::App app("wvc-bench web");
+    cli::configure(app);
+    app.add_option("--study", o.studyDir);
+    app.add_option("--frames", frames);
+    app.add_option("--rounds", rounds);
+    app.add_option("--codec", o.codec);
+    app.add_option("--web-node", o.webNode);
+    app.add_option("--json", o.json);
+    cli::Wording w;
+    w.usage = kUsage;
+    w.unknownOption = w.extraArgument = "unknown option '%s'";
+    w.missingValue = w.unknownLast = "option %s needs a value";
+    if (!cli::parse(app, std::vector<std::string>(argv + 1, argv + argc), w)) {
+        o.help = true;
+        return o;
+    }
+    if (app.count("--frames"))
+        o.frames = count("--frames", frames, 5, 10000);
+    if (app.count("--rounds"))
+        o.rounds = count("--rounds", rounds, 1, 50);
+    if (o.codec != "jpeg" && o.codec != "png")
+        throw InputError("--codec needs jpeg or png (what the browser decodes), not '" + o.codec +
+                         "'");
+    if (o.studyDir.empty())
+        throw InputError(kUsage);
+    return o;
+}
+
+std::string ownFolder() {
+    return std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
+}
+
+std::string readFile(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+/// @brief wvc-server with a web port: both of its lines parsed.
+class WebBenchServer {
+public:
+    WebBenchServer(const WebBenchOptions& o, const std::string& scratch) {
+        process_.setStandardErrorFile(QString::fromStdString(scratch + "/server-stderr.txt"));
+        process_.start(QString::fromStdString(ownFolder() + "/wvc-server"),
+                       {QString::fromStdString(o.studyDir), "--port", "0", "--web-port", "0"});
+        const QRegularExpressionMatch ready =
+            QRegularExpression("^listening on (\\S+):(\\d+) token (\\S+)$").match(nextLine());
+        const QString web = nextLine();
+        if (!ready.hasMatch() || !web.startsWith("web viewer at "))
+            throw IoError("wvc-server did not start: " + readFile(scratch + "/server-stderr.txt"));
+        port = static_cast<std::uint16_t>(ready.captured(2).toUInt());
+        token = ready.captured(3).toStdString();
+        url = web.mid(int(std::string("web viewer at ").size())).toStdString();
+    }
+    ~WebBenchServer() {
+        process_.terminate();
+        if (!process_.waitForFinished(10000))
+            process_.kill();
+        process_.waitForFinished(5000);
+    }
+    std::uint16_t port = 0;
+    std::string token;
+    std::string url;
+
+private:
+    QString nextLine() {
+        for (int waited = 0; !process_.canReadLine() && waited < 240; ++waited)
+            if (!process_.waitForReadyRead(500) && process_.state() != QProcess::Running)
+                break;
+        return QString::fromUtf8(process_.readLine()).trimmed();
+    }
+    QProcess process_;
+};
+
+/// @brief What one client's run measured.
+struct ClientRun {
+    double fps = 0;
+    double medianWaitMs = 0;
+    std::size_t framesShown = 0;
+    bool inOrder = true;
+};
+
+double median(std::vector<double> v) {
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+bool increasingByOne(const nlohmann::json& indices) {
+    for (std::size_t i = 1; i < indices.size(); ++i)
+        if (indices[i].get<long>() != indices[i - 1].get<long>() + 1)
+            return false;
+    return true;
+}
+
+void runProcess(const QString& program, const QStringList& args, const QProcessEnvironment& env,
+                const std::string& what) {
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    p.setStandardOutputFile(QProcess::nullDevice());
+    p.start(program, args);
+    if (!p.waitForStarted(10000) || !p.waitForFinished(600000) || p.exitCode() != 0)
+        throw IoError(what + " failed (exit " + std::to_string(p.exitCode()) + ")");
+}
+
+ClientRun runQt(const WebBenchOptions& o, const WebBenchServer& s, const std::string& scratch) {
+    const std::string stats = scratch + "/qt-stats.json";
+    runProcess(QString::fromStdString(ownFolder() + "/wvc-client"),
+               {"--headless", QString::fromStdString("127.0.0.1:" + std::to_string(s.port)),
+                "--token", QString::fromStdString(s.token), "--play", QString::number(o.frames),
+                "--codec", QString::fromStdString(o.codec), "--stats",
+                QString::fromStdString(stats)},
+               QProcessEnvironment::systemEnvironment(), "wvc-client --headless");
+    const nlohmann::json j = nlohmann::json::parse(readFile(stats));
+    ClientRun run;
+    run.fps = j.at("fps").get<double>();
+    std::vector<double> waits;
+    for (const auto& w : j.at("series_wait_s"))
+        waits.push_back(w.get<double>() * 1000.0);
+    run.medianWaitMs = median(waits);
+    run.framesShown = j.at("frame_indices").size();
+    run.inOrder = increasingByOne(j.at("frame_indices"));
+    return run;
+}
+
+ClientRun runBrowser(const WebBenchOptions& o, const WebBenchServer& s,
+                     const std::string& scratch) {
+    const std::string out = scratch + "/browser-stats.json";
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("WVC_WEB_NODE", QString::fromStdString(o.webNode));
+    const std::string url = s.url + "&codec=" + o.codec;
+    runProcess("node",
+               {WVC_WEB_BENCH_SCRIPT, QString::fromStdString(url), QString::number(o.frames),
+                QString::fromStdString(out)},
+               env, "the browser (node WebBenchBrowser.mjs)");
+    const nlohmann::json j = nlohmann::json::parse(readFile(out));
+    ClientRun run;
+    run.fps = j.at("fps").get<double>();
+    run.medianWaitMs = median(j.at("seriesWaitMs").get<std::vector<double>>());
+    run.framesShown = j.at("frameIndices").size();
+    run.inOrder = increasingByOne(j.at("frameIndices"));
+    return run;
+}
+
+void printRound(int round, const char* who, const ClientRun& r) {
+    std::printf("round %d %-8s %7.2f fps  median wait %7.1f ms  %zu frames%s\n", round, who, r.fps,
+                r.medianWaitMs, r.framesShown, r.inOrder ? "" : "  OUT OF ORDER");
+}
+
+nlohmann::json summarize(const WebBenchOptions& o, const std::vector<ClientRun>& qt,
+                         const std::vector<ClientRun>& web) {
+    std::vector<double> qtFps, webFps, qtWait, webWait;
+    bool inOrder = true;
+    for (const ClientRun& r : qt) {
+        qtFps.push_back(r.fps);
+        qtWait.push_back(r.medianWaitMs);
+        inOrder = inOrder && r.inOrder;
+    }
+    for (const ClientRun& r : web) {
+        webFps.push_back(r.fps);
+        webWait.push_back(r.medianWaitMs);
+        inOrder = inOrder && r.inOrder;
+    }
+    nlohmann::json j;
+    j["frames"] = o.frames;
+    j["rounds"] = o.rounds;
+    j["codec"] = o.codec;
+    j["qt_fps"] = median(qtFps);
+    j["browser_fps"] = median(webFps);
+    j["fps_ratio"] = median(qtFps) > 0 ? median(webFps) / median(qtFps) : 0.0;
+    j["qt_median_wait_ms"] = median(qtWait);
+    j["browser_median_wait_ms"] = median(webWait);
+    j["wait_difference_ms"] = median(webWait) - median(qtWait);
+    j["frames_in_order"] = inOrder;
+    return j;
+}
+
+int runWebBench(int argc, char** argv) {
+    const WebBenchOptions o = parseOptions(argc, argv);
+    if (o.help)
+        return 0;
+    const std::string scratch =
+        (std::filesystem::temp_directory_path() / ("wvc-bench-web-" + std::to_string(::getpid())))
+            .string();
+    std::filesystem::create_directories(scratch);
+    std::vector<ClientRun> qt, web;
+    {
+        WebBenchServer server(o, scratch);
+        std::printf("wvc-server %s, %d frames per run, codec %s\n", server.url.c_str(), o.frames,
+                    o.codec.c_str());
+        for (int round = 1; round <= o.rounds; ++round) {
+            const bool browserFirst = round % 2 == 0; // in turns: neither always runs first
+            for (int turn = 0; turn < 2; ++turn) {
+                if ((turn == 0) == browserFirst) {
+                    web.push_back(runBrowser(o, server, scratch));
+                    printRound(round, "browser", web.back());
+                } else {
+                    qt.push_back(runQt(o, server, scratch));
+                    printRound(round, "Qt", qt.back());
+                }
+            }
+        }
+    }
+    std::filesystem::remove_all(scratch);
+    const nlohmann::json j = summarize(o, qt, web);
+    std::printf("median of %d rounds: Qt %.2f fps, browser %.2f fps: ratio %.3f (target >= 0.9)\n",
+                o.rounds, j["qt_fps"].get<double>(), j["browser_fps"].get<double>(),
+                j["fps_ratio"].get<double>());
+    std::printf("median command-to-frame wait: Qt %.1f ms, browser %.1f ms: %+.1f ms "
+                "(target <= +10 ms)\n",
+                j["qt_median_wait_ms"].get<double>(), j["browser_median_wait_ms"].get<double>(),
+                j["wait_difference_ms"].get<double>());
+    if (!o.json.empty())
+        std::ofstream(o.json) << j.dump(2) << "\n";
+    return j["frames_in_order"].get<bool>() ? 0 : 1;
+}
+
+} // namespace
+
+WVC_BENCH("web", "the browser viewer (headless Chromium) vs the Qt headless client: fps, latency",
+          runWebBench);
+
+} // namespace wvc::bench
