@@ -1,11 +1,29 @@
-// A frame's image: JPEG and PNG through createImageBitmap (decoded off the main thread),
-// raw and zlib RGB through ImageData. Other codecs are not decoded in the browser.
+// A frame's image: JPEG and PNG decoded by the browser off the main thread into an
+// ImageBitmap (createImageBitmap), raw and zlib RGB through ImageData. Where WebCodecs'
+// ImageDecoder is there it reads the payload's bytes in place; createImageBitmap(Blob)
+// would first copy them into the browser process's blob store and back, two more process
+// hops per frame. Other codecs are not decoded in the browser.
 
 import { Codec } from './protocol.js';
 
-async function inflate(bytes) {
-  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate'));
-  return new Uint8Array(await new Response(stream).arrayBuffer());
+import { inflate } from './inflate.js';
+
+const kMimeTypes = { [Codec.jpeg]: 'image/jpeg', [Codec.png]: 'image/png' };
+
+async function decodeCompressed(bytes, type) {
+  if (typeof ImageDecoder === 'undefined')
+    return createImageBitmap(new Blob([bytes], { type }));
+  const decoder = new ImageDecoder({ data: bytes, type });
+  try {
+    const { image } = await decoder.decode();
+    try {
+      return await createImageBitmap(image);
+    } finally {
+      image.close();
+    }
+  } finally {
+    decoder.close();
+  }
 }
 
 function rgbBitmap(rgb, width, height) {
@@ -29,8 +47,8 @@ export function decodable(codec) {
 /** The frame's image as an ImageBitmap. */
 export async function decodeImage(frame) {
   switch (frame.codec) {
-    case Codec.jpeg: return createImageBitmap(new Blob([frame.image], { type: 'image/jpeg' }));
-    case Codec.png: return createImageBitmap(new Blob([frame.image], { type: 'image/png' }));
+    case Codec.jpeg:
+    case Codec.png: return decodeCompressed(frame.image, kMimeTypes[frame.codec]);
     case Codec.raw: return rgbBitmap(frame.image, frame.width, frame.height);
     case Codec.zlib: return rgbBitmap(await inflate(frame.image), frame.width, frame.height);
     default: throw new Error(`codec ${frame.codec} is not decoded in the browser`);

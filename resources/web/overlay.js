@@ -1,10 +1,7 @@
 // The overlay vectors of a frame (remote/codecs OverlayCodec: version 1, varints, zlib):
 // decoded here and drawn crisp on their own canvas at the device pixel ratio.
 
-async function inflate(bytes) {
-  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate'));
-  return new Uint8Array(await new Response(stream).arrayBuffer());
-}
+import { inflate } from './inflate.js';
 
 /** LEB128 and zigzag reader (values kept exact as Numbers up to 2^53). */
 class VarintReader {

@@ -29,6 +29,7 @@ export class ViewerSession {
     this.sentDrags = {};
     this.unanswered = new Set(); // commands without their CommandDone yet
     this.stats = { received: 0, shown: 0, dropped: 0, bytes: 0, shownFrames: [], seriesWaitMs: [],
+      seriesArrivalMs: [],
       readyAt: 0, lastShownAt: 0 };
     this.connection = new ViewerConnection(options.url, {
       token: options.token, sizeMode: options.sizeMode, codec: options.codec,
@@ -66,6 +67,7 @@ export class ViewerSession {
   }
 
   onFrame(frame) {
+    frame.arrivedAt = performance.now();
     ++this.stats.received;
     this.stats.bytes += frame.image.length + frame.vector.length;
     if (frame.commandSeq < this.dropBeforeSeq) { ++this.stats.dropped; return; }
@@ -102,7 +104,8 @@ export class ViewerSession {
     this.stats.shownFrames.push({ frameIndex: frame.frameIndex, commandSeq: frame.commandSeq,
       mainView: frame.mainView, flags: frame.flags, cameraIndex: frame.cameraIndex,
       penX: frame.penX, penY: frame.penY, width: frame.width,
-      bytes: frame.image.length + frame.vector.length, at: now });
+      bytes: frame.image.length + frame.vector.length, arrivedAt: frame.arrivedAt, at: now,
+      serverMs: frame.renderMs + frame.composeMs + frame.encodeMs });
     if (this.stats.shownFrames.length > 4096) this.stats.shownFrames.shift();
     const play = this.plays.get(frame.commandSeq);
     if (play) {
@@ -110,6 +113,7 @@ export class ViewerSession {
       if (!play.waitRecorded) {
         play.waitRecorded = true;
         this.stats.seriesWaitMs.push(now - play.sentAt);
+        this.stats.seriesArrivalMs.push(frame.arrivedAt - play.sentAt);
       }
     }
     this.events.frame(frame);
