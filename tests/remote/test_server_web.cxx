@@ -6,8 +6,12 @@
 
 #include "wvc/protocol/MessageEncoder.h"
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QFile>
+#include <QProcess>
+#include <QSslConfiguration>
 #include <QTcpSocket>
 #include <QTimer>
 #include <QWebSocket>
@@ -15,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <deque>
+#include <filesystem>
 
 using namespace wvc;
 using namespace wvc::protocol;
@@ -25,7 +30,8 @@ namespace {
 /// @brief A StreamServer with a web port on its own network thread (the fake source).
 class WebServer {
 public:
-    explicit WebServer(ServerLimits limits = ServerFixture::testLimits()) {
+    explicit WebServer(ServerLimits limits = ServerFixture::testLimits(),
+                       const std::string& tlsCert = "", const std::string& tlsKey = "") {
         auto stats = std::make_shared<FakeStats>();
         worker_ = std::make_unique<RenderWorker>(
             [stats] { return std::make_unique<FakeFrameSource>(60, stats); });
@@ -36,6 +42,8 @@ public:
         config.limits = limits;
         config.webPort = 0;
         config.token = "right-token";
+        config.tlsCertPath = tlsCert;
+        config.tlsKeyPath = tlsKey;
         config.log = [](const std::string&) {};
         QMetaObject::invokeMethod(
             anchor_,
@@ -81,6 +89,8 @@ class WebChannel {
 public:
     /// `origin`: the Origin header a browser page sends (none by default, as a native client).
     explicit WebChannel(const QString& origin = {}) : socket_(origin) {
+        QObject::connect(&socket_, &QWebSocket::sslErrors,
+                         [this](const QList<QSslError>& errors) { sslErrors_ = errors; });
         QObject::connect(&socket_, &QWebSocket::binaryMessageReceived, [this](const QByteArray& m) {
             ParseResult r = parser_.feed(reinterpret_cast<const std::uint8_t*>(m.constData()),
                                          static_cast<std::size_t>(m.size()));
@@ -89,8 +99,15 @@ public:
         });
         QObject::connect(&socket_, &QWebSocket::disconnected, [this] { closed_ = true; });
     }
-    bool open(std::uint16_t port) {
-        socket_.open(QUrl(QString("ws://127.0.0.1:%1/socket").arg(port)));
+    /// `ca`: wss, verifying the server against these certificates.
+    bool open(std::uint16_t port, const QList<QSslCertificate>& ca = {}) {
+        if (!ca.isEmpty()) {
+            QSslConfiguration tls = QSslConfiguration::defaultConfiguration();
+            tls.setCaCertificates(ca);
+            socket_.setSslConfiguration(tls);
+        }
+        socket_.open(
+            QUrl(QString("%1://127.0.0.1:%2/socket").arg(ca.isEmpty() ? "ws" : "wss").arg(port)));
         return waitFor([this] { return opened() || closed_; }, 5000) && opened();
     }
     bool opened() const { return socket_.state() == QAbstractSocket::ConnectedState; }
@@ -111,9 +128,11 @@ public:
         return waitFor([this] { return closed_; }, timeoutMs);
     }
     QWebSocket& socket() { return socket_; }
+    const QList<QSslError>& sslErrors() const { return sslErrors_; }
 
 private:
     QWebSocket socket_;
+    QList<QSslError> sslErrors_;
     MessageParser parser_{Sender::Server};
     std::deque<Message> inbox_;
     bool closed_ = false;
@@ -299,4 +318,60 @@ TEST(ServerWeb, ThePerAddressCapCountsTheWebPortToo) {
     ASSERT_TRUE(first.open(web.webPort()));
     const std::string third = httpExchange(web.webPort(), "GET / HTTP/1.1\r\n\r\n");
     EXPECT_EQ(third.rfind("HTTP/1.1 503", 0), 0u) << third.substr(0, 100);
+}
+
+TEST(ServerWeb, WithTlsThePageIsHttpsAndTheChannelsWss) {
+    const std::string dir = (std::filesystem::temp_directory_path() /
+                             ("wvc-web-tls-" + std::to_string(QCoreApplication::applicationPid())))
+                                .string();
+    std::filesystem::create_directories(dir);
+    const std::string cert = dir + "/cert.pem", key = dir + "/key.pem";
+    QProcess openssl;
+    openssl.start("openssl",
+                  {"req", "-x509", "-newkey", "rsa:2048", "-nodes", "-days", "1", "-subj",
+                   "/CN=127.0.0.1", "-addext", "subjectAltName=IP:127.0.0.1", "-keyout",
+                   QString::fromStdString(key), "-out", QString::fromStdString(cert)});
+    if (!openssl.waitForFinished(30000) || openssl.exitCode() != 0)
+        GTEST_SKIP() << "openssl could not make a test certificate";
+    QFile pem(QString::fromStdString(cert));
+    ASSERT_TRUE(pem.open(QIODevice::ReadOnly));
+    const QList<QSslCertificate> ca = QSslCertificate::fromData(pem.readAll());
+    WebServer web(ServerFixture::testLimits(), cert, key);
+    EXPECT_EQ(web.server().webViewerLine().rfind("web viewer at https://127.0.0.1:", 0), 0u);
+    // The page over https, verified against the server's certificate.
+    QSslSocket https;
+    QSslConfiguration tls = QSslConfiguration::defaultConfiguration();
+    tls.setCaCertificates(ca);
+    https.setSslConfiguration(tls);
+    https.connectToHostEncrypted("127.0.0.1", web.webPort());
+    ASSERT_TRUE(https.waitForEncrypted(5000)) << https.errorString().toStdString();
+    https.write("GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
+    QByteArray page;
+    while (https.waitForReadyRead(2000))
+        page += https.readAll();
+    EXPECT_TRUE(page.startsWith("HTTP/1.1 200 OK\r\n")) << page.left(100).toStdString();
+    EXPECT_TRUE(page.contains("main.js"));
+    // Both channels over wss, more frames than the send limit of 3.
+    WebChannel rendering, command;
+    ASSERT_TRUE(rendering.open(web.webPort(), ca));
+    EXPECT_TRUE(rendering.sslErrors().isEmpty());
+    rendering.send(helloWith("right-token"));
+    const std::optional<Message> welcome = rendering.next();
+    ASSERT_TRUE(welcome && std::holds_alternative<Welcome>(*welcome));
+    ASSERT_TRUE(command.open(web.webPort(), ca));
+    command.send(
+        CommandHello{std::get<Welcome>(*welcome).clientId, std::get<Welcome>(*welcome).secret});
+    ASSERT_TRUE(command.next());
+    Command series = play(12, 1);
+    series.seq = 1;
+    command.send(series);
+    int frames = 0;
+    for (std::optional<Message> m = rendering.next(10000);
+         m && !std::holds_alternative<CommandDone>(*m); m = rendering.next(10000))
+        frames += std::holds_alternative<Frame>(*m) ? 1 : 0;
+    EXPECT_EQ(frames, 12);
+    // Plain HTTP to the TLS port gets no page.
+    EXPECT_EQ(httpExchange(web.webPort(), "GET / HTTP/1.1\r\n\r\n", 2000).find("200 OK"),
+              std::string::npos);
+    std::filesystem::remove_all(dir);
 }

@@ -33,11 +33,11 @@ export const chromiumFlags = [
 ];
 
 /** A Chromium with chromiumFlags (and WVC_CHROMIUM_EXTRA's, space-separated, for trying others). */
-export async function launchBrowser() {
+export async function launchBrowser(options = {}) {
   const puppeteer = loadPuppeteer();
   const extra = (process.env.WVC_CHROMIUM_EXTRA || '').split(' ').filter(Boolean);
   return puppeteer.launch({ executablePath: chromiumPath(), headless: true,
-    args: [...chromiumFlags, ...extra],
+    args: [...chromiumFlags, ...extra], ...options,
     protocolTimeout: 60000 });
 }
 

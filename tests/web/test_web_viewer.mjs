@@ -1,7 +1,8 @@
 // The browser viewer in a real headless Chromium against the real wvc-server (the small
 // phantom study): load, play 30 frames in order, tap a small view, drag with intermediate
 // frames (mouse and touch), the overlay drawn, a wrong token refused, the phone and tablet
-// layouts (screenshots), and Chromium's own --screenshot with a virtual time budget.
+// layouts (screenshots), Chromium's own --screenshot with a virtual time budget, and the
+// page over https with its channels over wss.
 
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -242,5 +243,37 @@ describe('browser viewer', () => {
     }
     assert.ok(cyan > 50, `the centerline overlay in the screenshot (${cyan} pixels)`);
     assert.ok(lit > 0.2 * png.width * png.height, 'the rendered frame fills the screenshot');
+  });
+});
+
+describe('browser viewer over TLS', () => {
+  let tlsServer;
+  let tlsBrowser;
+  before(async () => {
+    const dir = path.join(scratch, 'tls');
+    fs.mkdirSync(dir, { recursive: true });
+    const [cert, key] = [path.join(dir, 'cert.pem'), path.join(dir, 'key.pem')];
+    await promisify(execFile)('openssl', ['req', '-x509', '-newkey', 'rsa:2048', '-nodes',
+      '-days', '1', '-subj', '/CN=127.0.0.1', '-addext', 'subjectAltName=IP:127.0.0.1',
+      '-keyout', key, '-out', cert]);
+    tlsServer = await startServer(smallStudy(), ['--tls-cert', cert, '--tls-key', key]);
+    tlsBrowser = await launchBrowser({ acceptInsecureCerts: true }); // the test's own certificate
+  });
+  after(async () => {
+    if (tlsBrowser) await tlsBrowser.close();
+    await stopServer(tlsServer);
+  });
+
+  test('the page comes over https and its channels over wss', async () => {
+    assert.match(tlsServer.lines[1], /^web viewer at https:\/\/127\.0\.0\.1:\d+\/#token=/);
+    const page = await tlsBrowser.newPage();
+    await page.goto(tlsServer.webUrl);
+    await waitReady(page);
+    assert.equal(await page.evaluate(() => location.protocol), 'https:');
+    assert.match(await page.evaluate(() => window.wvcViewer.connection.render.url), /^wss:\/\//);
+    await page.evaluate(() => window.wvcViewer.play(5));
+    await waitIdle(page);
+    assert.equal((await shownFrames(page)).length, 6);
+    await page.close();
   });
 });
