@@ -3,8 +3,9 @@
 /// viewer (headless Chromium, bench/WebBenchBrowser.mjs) against the Qt headless client
 /// (wvc-client --headless), one after the other, in turns, against one wvc-server with a
 /// web port: the same server, study, codec, frame size and play length. Prints each
-/// round, the medians and the two acceptance figures of issue 16: browser fps / Qt fps
-/// (>= 0.9) and the median command-to-frame latency difference (<= 10 ms).
+/// round, the medians and the two acceptance figures of issue 16 (each the median over the
+/// rounds of the figure of a round's two runs): browser fps / Qt fps (>= 0.9) and the
+/// difference of the median command-to-frame waits (<= +10 ms).
 
 #include "BenchRegistry.h"
 
@@ -212,19 +213,21 @@ void printRound(int round, const char* who, const ClientRun& r) {
                 r.medianWaitMs, r.framesShown, r.inOrder ? "" : "  OUT OF ORDER");
 }
 
+/// The two runs of a round are next to each other in time, so their ratio and difference
+/// see the same machine load; the medians over rounds are the figures (and the medians of
+/// each client's own figures beside them).
 nlohmann::json summarize(const WebBenchOptions& o, const std::vector<ClientRun>& qt,
                          const std::vector<ClientRun>& web) {
-    std::vector<double> qtFps, webFps, qtWait, webWait;
+    std::vector<double> qtFps, webFps, qtWait, webWait, ratios, differences;
     bool inOrder = true;
-    for (const ClientRun& r : qt) {
-        qtFps.push_back(r.fps);
-        qtWait.push_back(r.medianWaitMs);
-        inOrder = inOrder && r.inOrder;
-    }
-    for (const ClientRun& r : web) {
-        webFps.push_back(r.fps);
-        webWait.push_back(r.medianWaitMs);
-        inOrder = inOrder && r.inOrder;
+    for (std::size_t i = 0; i < qt.size() && i < web.size(); ++i) {
+        qtFps.push_back(qt[i].fps);
+        webFps.push_back(web[i].fps);
+        qtWait.push_back(qt[i].medianWaitMs);
+        webWait.push_back(web[i].medianWaitMs);
+        ratios.push_back(qt[i].fps > 0 ? web[i].fps / qt[i].fps : 0.0);
+        differences.push_back(web[i].medianWaitMs - qt[i].medianWaitMs);
+        inOrder = inOrder && qt[i].inOrder && web[i].inOrder;
     }
     nlohmann::json j;
     j["frames"] = o.frames;
@@ -232,10 +235,12 @@ nlohmann::json summarize(const WebBenchOptions& o, const std::vector<ClientRun>&
     j["codec"] = o.codec;
     j["qt_fps"] = median(qtFps);
     j["browser_fps"] = median(webFps);
-    j["fps_ratio"] = median(qtFps) > 0 ? median(webFps) / median(qtFps) : 0.0;
     j["qt_median_wait_ms"] = median(qtWait);
     j["browser_median_wait_ms"] = median(webWait);
-    j["wait_difference_ms"] = median(webWait) - median(qtWait);
+    j["fps_ratio"] = median(ratios);
+    j["fps_ratio_per_round"] = ratios;
+    j["wait_difference_ms"] = median(differences);
+    j["wait_difference_ms_per_round"] = differences;
     j["frames_in_order"] = inOrder;
     return j;
 }
@@ -268,12 +273,14 @@ int runWebBench(int argc, char** argv) {
     }
     std::filesystem::remove_all(scratch);
     const nlohmann::json j = summarize(o, qt, web);
-    std::printf("median of %d rounds: Qt %.2f fps, browser %.2f fps: ratio %.3f (target >= 0.9)\n",
+    std::printf("medians of %d rounds: Qt %.2f fps, browser %.2f fps; Qt wait %.1f ms, "
+                "browser wait %.1f ms\n",
                 o.rounds, j["qt_fps"].get<double>(), j["browser_fps"].get<double>(),
+                j["qt_median_wait_ms"].get<double>(), j["browser_median_wait_ms"].get<double>());
+    std::printf("browser fps / Qt fps, median of the rounds' ratios: %.3f (target >= 0.9)\n",
                 j["fps_ratio"].get<double>());
-    std::printf("median command-to-frame wait: Qt %.1f ms, browser %.1f ms: %+.1f ms "
+    std::printf("browser - Qt median command-to-frame wait, median of the rounds: %+.1f ms "
                 "(target <= +10 ms)\n",
-                j["qt_median_wait_ms"].get<double>(), j["browser_median_wait_ms"].get<double>(),
                 j["wait_difference_ms"].get<double>());
     if (!o.json.empty())
         std::ofstream(o.json) << j.dump(2) << "\n";
