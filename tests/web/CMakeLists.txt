@@ -1,6 +1,9 @@
 # tests/web: the browser viewer (resources/web) in a real headless Chromium driven by
 # puppeteer-core, against the real wvc-server on the small phantom study (label web).
 # Fixture web_deps installs the pinned puppeteer-core into <build>/web-node (npm).
+# The phone and tablet screenshots land in <build>/test-tmp/web-viewer (or WVC_SCREENSHOT_DIR);
+# docs/images/web-viewer-{phone,tablet}.png are those, scaled to CSS pixels (ImageMagick's
+# convert -resize 390x844 / 820x1180).
 find_program(WVC_NODE node)
 find_program(WVC_NPM npm)
 find_program(WVC_CHROMIUM chromium)
