@@ -3,6 +3,9 @@
 file(GLOB WVC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cxx)
 add_executable(wvc-bench ${WVC_BENCH_SOURCES})
 target_include_directories(wvc-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Each bench file is a program of its own with its own file-local helpers (same names in
+# several files): compiled one by one also in unity builds (scripts/build.sh).
+set_target_properties(wvc-bench PROPERTIES UNITY_BUILD OFF)
 # Link every library that exists; a bench file uses what it needs.
 foreach(lib wvc_study wvc_corrections wvc_phantom wvc_rendering wvc_codecs wvc_protocol wvc_client
     wvc_server wvc_local_orthanc wvc_cli)

@@ -15,6 +15,10 @@ function(wvc_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  if(WVC_SANITIZE)
+    # Sanitizer builds (scripts/test.sh --sanitize) run the same tests several times slower.
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 4")
+  endif()
   set_property(GLOBAL APPEND PROPERTY WVC_TESTS_${T_LABEL} ${T_NAME})
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "WVC_SHARED_DATA=${WVC_SHARED_DATA};WVC_SOURCE_DIR=${CMAKE_SOURCE_DIR};WVC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;WVC_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config")

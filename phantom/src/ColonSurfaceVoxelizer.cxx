@@ -28,7 +28,7 @@ namespace {
 
 constexpr double kBodyMarginMm = 20.0; ///< soft tissue around the colon's bounding box
 constexpr double kAirMarginMm = 10.0;  ///< air between the body box and the grid edge
-constexpr double kNoiseSigmaHu = 10.0;
+constexpr double kVoxelizerNoiseSigmaHu = 10.0;
 constexpr std::uint32_t kNoiseSeed = 20240607u;
 
 vtkIdType openEdgeCount(vtkPolyData* mesh) {
@@ -178,7 +178,7 @@ Phantom voxelizeColonSurface(vtkPolyData* colonSurfaceMm, double spacingMm, int 
     phantom.ct = ctFromMask(phantom.truth.trueLumen, g);
     auto* ct = static_cast<std::int16_t*>(phantom.ct->GetScalarPointer());
     VolumeFilters::gaussianBlur(ct, g, Vec3(0.5, 0.5, 0.5));
-    VolumeFilters::addNoise(ct, g.voxelCount(), kNoiseSigmaHu, kNoiseSeed);
+    VolumeFilters::addNoise(ct, g.voxelCount(), kVoxelizerNoiseSigmaHu, kNoiseSeed);
     PhantomTruth& t = phantom.truth;
     t.dims = {g.nx, g.ny, g.nz};
     t.spacingMm = {g.spacing.x, g.spacing.y, g.spacing.z};

@@ -15,7 +15,7 @@ namespace wvc {
 
 namespace {
 
-constexpr double kPathStepMm = 0.5;
+constexpr double kHardCasePathStepMm = 0.5;
 constexpr double kCollapsedMm = 40.0;   ///< length without lumen
 constexpr double kCollapseTaperMm = 12; ///< lumen narrowing to nothing at each end
 constexpr double kSubmergedMm = 180.0;  ///< wanted fully submerged length (before a collapse)
@@ -48,7 +48,7 @@ ColonPath hardPath(PhantomRandom& rng, const PhantomHardCases& hard, const Colon
         const double jitter = attempt < 39 ? 1.0 : 0.0;
         const std::vector<PathControlPoint> points =
             colon_anatomy::controlPoints(rng, jitter, hard.tangledSigmoid, hard.stomach);
-        ColonPath path(points, kPathStepMm);
+        ColonPath path(points, kHardCasePathStepMm);
         if (hard.kissing) {
             const std::array<int, 4> limb = colon_anatomy::kissingLimbs(hard.tangledSigmoid);
             const auto s = [&](int control) {
@@ -141,7 +141,7 @@ std::pair<double, double> placeSubmerged(ColonAnatomy& a) {
     std::pair<int, int> run{0, -1};
     for (; level > -100; level -= 0.5) {
         run = submergedRun(a, level, lo, hi);
-        if ((run.second - run.first) * kPathStepMm >= kSubmergedMm)
+        if ((run.second - run.first) * kHardCasePathStepMm >= kSubmergedMm)
             break;
     }
     int begin = run.first, end = run.second;

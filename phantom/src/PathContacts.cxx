@@ -16,7 +16,7 @@ constexpr double kSmoothMm = 6.0; ///< Gaussian width of the displacement smooth
 constexpr int kCoarse = 4;        ///< samples per comparison step (2 mm at 0.5 mm)
 constexpr double kWallReachMm = 3.0;
 
-double smoothstep(double u) {
+double clampedSmoothstep(double u) {
     u = std::clamp(u, 0.0, 1.0);
     return u * u * (3.0 - 2.0 * u);
 }
@@ -24,9 +24,9 @@ double smoothstep(double u) {
 /// 1 inside [begin, end], falling to 0 over kTaperMm outside.
 double plateau(double s, double begin, double end) {
     if (s < begin)
-        return smoothstep(1.0 - (begin - s) / kTaperMm);
+        return clampedSmoothstep(1.0 - (begin - s) / kTaperMm);
     if (s > end)
-        return smoothstep(1.0 - (s - end) / kTaperMm);
+        return clampedSmoothstep(1.0 - (s - end) / kTaperMm);
     return 1.0;
 }
 

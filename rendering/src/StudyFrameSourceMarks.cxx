@@ -28,7 +28,7 @@ namespace {
 /// radius (a mark on the wall is at the depth the mapper wrote, give or take a sample).
 constexpr double kMarkToleranceMm = 1.5;
 
-double eyeDistanceOfDepth(double depth, double nearMm, double farMm) {
+double markEyeDistanceOfDepth(double depth, double nearMm, double farMm) {
     depth = std::clamp(depth, 0.0, 1.0);
     return nearMm * farMm / (farMm - depth * (farMm - nearMm));
 }
@@ -61,7 +61,7 @@ glm::dvec3 unproject(vtkCamera* camera, int width, int height, const glm::dvec2&
     return glm::dvec3{world[0], world[1], world[2]} / world[3];
 }
 
-bool inLumen(vtkImageData* lumen, const glm::dvec3& p) {
+bool markInLumen(vtkImageData* lumen, const glm::dvec3& p) {
     double origin[3], spacing[3];
     int dims[3], ijk[3];
     lumen->GetOrigin(origin);
@@ -168,12 +168,12 @@ void StudyFrameSource::addEndoscopicMarks(const Tile& tile, ComposedFrame& frame
         if (depths.empty()) { // the stock mapper writes no depth: the lumen mask decides
             const double len = glm::length(p - eye);
             for (double t = 0.5; t < len - radius - kMarkToleranceMm; t += 0.5)
-                if (!inLumen(study_.lumen, eye + (p - eye) * (t / len)))
+                if (!markInLumen(study_.lumen, eye + (p - eye) * (t / len)))
                     return false;
             return true;
         }
         const std::size_t at = std::size_t(int(px->y)) * w + std::size_t(int(px->x));
-        const double wall = eyeDistanceOfDepth(depths[at], range[0], range[1]);
+        const double wall = markEyeDistanceOfDepth(depths[at], range[0], range[1]);
         return along <= wall + radius + kMarkToleranceMm;
     };
     MarkOverlays::addToView(marks_, project, visible, tile.rect, frame.overlays);
@@ -213,7 +213,7 @@ std::optional<glm::dvec3> StudyFrameSource::pickWall(const NavigationState& stat
     double range[2];
     cam->GetClippingRange(range);
     for (double t = range[0]; t < range[1]; t += 0.25)
-        if (!inLumen(study_.lumen, eye + t * ray))
+        if (!markInLumen(study_.lumen, eye + t * ray))
             return eye + t * ray;
     return std::nullopt;
 }

@@ -1,5 +1,6 @@
 #include "ViewCanvas.h"
 
+#include "GlDriverPin.h"
 #include "wvc/core/Error.h"
 
 #include <vtkFloatArray.h>
@@ -63,6 +64,7 @@ void ViewCanvas::render() {
         throw RenderingError("no X display for OpenGL rendering (set DISPLAY or run under "
                              "xvfb-run)");
     window_->Render();
+    GlDriverPin::pinLoadedDrivers(); // loaded by the first Render
 }
 
 RgbImage ViewCanvas::readColors(const OverlayClip& tile) {

@@ -13,14 +13,14 @@ namespace wvc {
 namespace {
 
 /// @brief Grid arithmetic of the CT.
-struct Grid {
+struct RouteGrid {
     int n[3];
     std::size_t index(int i, int j, int k) const { return (std::size_t(k) * n[1] + j) * n[0] + i; }
 };
 
 /// Flood fill of the region above `fluid` HU from `seed` (6-connected) into `region`;
 /// false (and nothing kept) when it grows past `maxVoxels`.
-bool flood(const std::int16_t* hu, const std::uint8_t* mask, const Grid& g, std::size_t seed,
+bool flood(const std::int16_t* hu, const std::uint8_t* mask, const RouteGrid& g, std::size_t seed,
            std::int16_t fluid, std::size_t maxVoxels, std::vector<std::uint8_t>& taken,
            std::vector<std::size_t>& region) {
     region.assign(1, seed);
@@ -49,8 +49,8 @@ bool flood(const std::int16_t* hu, const std::uint8_t* mask, const Grid& g, std:
 
 /// Whether the join runs along the region rather than across it: its length inside the
 /// region is at least half the region's extent (bounding-box diagonal).
-bool alongRegion(const CenterlineJoin& join, const std::vector<std::size_t>& region, const Grid& g,
-                 const double* spacing) {
+bool alongRegion(const CenterlineJoin& join, const std::vector<std::size_t>& region,
+                 const RouteGrid& g, const double* spacing) {
     int lo[3] = {g.n[0], g.n[1], g.n[2]}, hi[3] = {-1, -1, -1};
     std::vector<std::uint8_t> inside(std::size_t(g.n[0]) * g.n[1] * g.n[2], 0);
     for (std::size_t v : region) {
@@ -82,7 +82,7 @@ bool alongRegion(const CenterlineJoin& join, const std::vector<std::size_t>& reg
 /// Marks (value 2) the voxels, not lumen and not brighter than fluid, that lie within two
 /// voxels of both the new region and the lumen before it: the partial-volume rim between
 /// them, without which the new region would stay apart from the lumen.
-long long addRim(const std::int16_t* hu, std::uint8_t* mask, const Grid& g,
+long long addRim(const std::int16_t* hu, std::uint8_t* mask, const RouteGrid& g,
                  const std::vector<std::size_t>& region, std::int16_t fluid) {
     int lo[3] = {g.n[0], g.n[1], g.n[2]}, hi[3] = {-1, -1, -1};
     for (std::size_t v : region) {
@@ -124,7 +124,7 @@ long long FluidOnRoute::include(vtkImageData* ct, vtkImageData* lumen,
                                 vtkImageData* regions, std::vector<StudyRegion>* table) {
     if (!ct || ct->GetScalarType() != VTK_SHORT)
         return 0;
-    Grid g;
+    RouteGrid g;
     ct->GetDimensions(g.n);
     const double* s = ct->GetSpacing();
     const double voxelMl = s[0] * s[1] * s[2] / 1000.0;

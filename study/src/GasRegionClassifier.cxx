@@ -15,7 +15,7 @@ namespace {
 constexpr double kStomachMinExtentMm = 45.0; ///< round: this wide every way...
 constexpr double kStomachMinFill = 0.3;      ///< ... and filling its box this much
 
-std::string formatMl(double ml) {
+std::string formatGasMl(double ml) {
     std::ostringstream s;
     s.precision(ml < 10 ? 2 : 0);
     s << std::fixed << ml << " mL";
@@ -146,7 +146,7 @@ std::vector<GasRegionKind> GasRegionClassifier::classify(const LumenComponents& 
             kind[c] = GasRegionKind::Stomach;
             ++stats.stomachComponents;
             stats.notes.push_back("dropped a gas region as the stomach (" +
-                                  formatMl(ml(double(cs[c].voxels))) +
+                                  formatGasMl(ml(double(cs[c].voxels))) +
                                   ", round, under the left diaphragm)");
             continue;
         }
@@ -172,10 +172,10 @@ std::vector<GasRegionKind> GasRegionClassifier::classify(const LumenComponents& 
     }
     std::ostringstream note;
     note << "kept " << stats.componentsKept << " of " << cs.size()
-         << " gas regions inside the body (largest " << formatMl(ml(double(largest)))
+         << " gas regions inside the body (largest " << formatGasMl(ml(double(largest)))
          << "; rule: >= " << o_.keepFraction * 100
          << "% of the largest, or >= " << o_.elongatedFraction * 100
-         << "% and tube-like, and >= " << formatMl(o_.minComponentMl) << ")";
+         << "% and tube-like, and >= " << formatGasMl(o_.minComponentMl) << ")";
     stats.notes.push_back(note.str());
     if (stats.lungComponents)
         stats.notes.push_back("dropped " + std::to_string(stats.lungComponents) +

@@ -43,7 +43,7 @@ std::string fileName(const std::string& path) {
     return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-void relayProgress(vtkObject*, unsigned long, void* clientData, void* callData) {
+void relayReaderProgress(vtkObject*, unsigned long, void* clientData, void* callData) {
     const auto* progress = static_cast<const Progress*>(clientData);
     (*progress)("load", 0.1 + 0.7 * (callData ? *static_cast<double*>(callData) : 0.0));
 }
@@ -160,7 +160,7 @@ vtkImageData* VolumeFileReader::runReader(vtkAlgorithm* reader, const VolumeFile
         header->checkDataComplete(dims, typeSize, name_);
     progress.check();
     vtkNew<vtkCallbackCommand> observer;
-    observer->SetCallback(relayProgress);
+    observer->SetCallback(relayReaderProgress);
     observer->SetClientData(const_cast<Progress*>(&progress));
     const unsigned long tag = reader->AddObserver(vtkCommand::ProgressEvent, observer);
     reader->Update();

@@ -11,7 +11,7 @@ namespace {
 
 using wvc::HeadlessOptions;
 
-std::string errorOf(const std::vector<std::string>& args) {
+std::string headlessErrorOf(const std::vector<std::string>& args) {
     return wvc::test::parseError(wvc::parseHeadlessOptions, args);
 }
 
@@ -106,26 +106,27 @@ TEST(HeadlessOptions, HelpPrintsTheUsage) {
 }
 
 TEST(HeadlessOptions, MistakesInItsOwnWords) {
-    EXPECT_EQ(errorOf({"--headless", "h:1", "--token"}),
+    EXPECT_EQ(headlessErrorOf({"--headless", "h:1", "--token"}),
               "option --token is unknown or lacks its value");
-    EXPECT_EQ(errorOf({"--headless", "h:1", "--bogus"}),
+    EXPECT_EQ(headlessErrorOf({"--headless", "h:1", "--bogus"}),
               "option --bogus is unknown or lacks its value");
-    EXPECT_EQ(errorOf({"--bogus", "1", "--headless", "h:1"}), "unknown option --bogus");
-    EXPECT_EQ(errorOf({"stray", "1", "--headless", "h:1"}), "unknown option stray");
-    EXPECT_EQ(errorOf({"--token", "T"}), "--headless ADDR:PORT is required");
-    EXPECT_EQ(errorOf({"--headless", "h:1"}), "--token is required");
-    EXPECT_EQ(errorOf({"--headless", "h", "--token", "T"}), "--headless wants ADDR:PORT, not 'h'");
-    EXPECT_EQ(errorOf({"--headless", "h:0", "--token", "T"}),
+    EXPECT_EQ(headlessErrorOf({"--bogus", "1", "--headless", "h:1"}), "unknown option --bogus");
+    EXPECT_EQ(headlessErrorOf({"stray", "1", "--headless", "h:1"}), "unknown option stray");
+    EXPECT_EQ(headlessErrorOf({"--token", "T"}), "--headless ADDR:PORT is required");
+    EXPECT_EQ(headlessErrorOf({"--headless", "h:1"}), "--token is required");
+    EXPECT_EQ(headlessErrorOf({"--headless", "h", "--token", "T"}),
+              "--headless wants ADDR:PORT, not 'h'");
+    EXPECT_EQ(headlessErrorOf({"--headless", "h:0", "--token", "T"}),
               "port wants a whole number in [1, 65535], not '0'");
-    EXPECT_EQ(errorOf({"--headless", "h:1", "--token", "T", "--quality", "x"}),
+    EXPECT_EQ(headlessErrorOf({"--headless", "h:1", "--token", "T", "--quality", "x"}),
               "--quality wants a whole number in [1, 100], not 'x'");
-    EXPECT_EQ(errorOf({"--headless", "h:1", "--token", "T", "--codec", "gif"}),
+    EXPECT_EQ(headlessErrorOf({"--headless", "h:1", "--token", "T", "--codec", "gif"}),
               "unknown codec 'gif' (raw zlib png jpeg fs fs-png ccc ccc-zlib)");
-    EXPECT_EQ(errorOf({"--headless", "h:1", "--token", "T", "--size", "big"}),
+    EXPECT_EQ(headlessErrorOf({"--headless", "h:1", "--token", "T", "--size", "big"}),
               "--size wants full, half or auto, not 'big'");
-    EXPECT_EQ(errorOf({"--headless", "h:1", "--token", "T", "--main-view", "x"}),
+    EXPECT_EQ(headlessErrorOf({"--headless", "h:1", "--token", "T", "--main-view", "x"}),
               "unknown view 'x'");
-    EXPECT_EQ(errorOf({"--headless", "h:1", "--token", "T", "--drag", "1,2"}),
+    EXPECT_EQ(headlessErrorOf({"--headless", "h:1", "--token", "T", "--drag", "1,2"}),
               "--drag wants 2 to 64 positions");
 }
 

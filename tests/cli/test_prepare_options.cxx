@@ -10,7 +10,7 @@ namespace {
 
 using wvc::PrepareOptions;
 
-std::string errorOf(const std::vector<std::string>& args) {
+std::string prepareErrorOf(const std::vector<std::string>& args) {
     return wvc::test::parseError(PrepareOptions::parse, args);
 }
 
@@ -52,24 +52,26 @@ TEST(PrepareOptions, HelpPrintsTheUsage) {
 }
 
 TEST(PrepareOptions, MistakesInItsOwnWords) {
-    EXPECT_EQ(errorOf({"scan", "-o"}), "-o needs a study folder; " + kUsage);
-    EXPECT_EQ(errorOf({"scan", "--output"}), "-o needs a study folder; " + kUsage);
-    EXPECT_EQ(errorOf({"scan", "-o", "s", "--step-mm"}), "--step-mm needs a value; " + kUsage);
-    EXPECT_EQ(errorOf({"scan", "-o", "s", "--series"}),
+    EXPECT_EQ(prepareErrorOf({"scan", "-o"}), "-o needs a study folder; " + kUsage);
+    EXPECT_EQ(prepareErrorOf({"scan", "--output"}), "-o needs a study folder; " + kUsage);
+    EXPECT_EQ(prepareErrorOf({"scan", "-o", "s", "--step-mm"}),
+              "--step-mm needs a value; " + kUsage);
+    EXPECT_EQ(prepareErrorOf({"scan", "-o", "s", "--series"}),
               "--series needs a series number or UID; " + kUsage);
-    EXPECT_EQ(errorOf({"scan", "-o", "s", "--series", ""}),
+    EXPECT_EQ(prepareErrorOf({"scan", "-o", "s", "--series", ""}),
               "--series needs a series number or UID; " + kUsage);
-    EXPECT_EQ(errorOf({"scan", "-o", "s", "--bogus"}), "unknown option '--bogus'; " + kUsage);
-    EXPECT_EQ(errorOf({"a", "b", "-o", "x"}), "more than one input ('a', 'b'); " + kUsage);
-    EXPECT_EQ(errorOf({}), "no input; " + kUsage);
-    EXPECT_EQ(errorOf({"-o", "x"}), "no input; " + kUsage);
-    EXPECT_EQ(errorOf({"scan"}), "no -o STUDY_DIR; " + kUsage);
-    EXPECT_EQ(errorOf({"a", "-o", "x", "--timeout", "0"}),
+    EXPECT_EQ(prepareErrorOf({"scan", "-o", "s", "--bogus"}),
+              "unknown option '--bogus'; " + kUsage);
+    EXPECT_EQ(prepareErrorOf({"a", "b", "-o", "x"}), "more than one input ('a', 'b'); " + kUsage);
+    EXPECT_EQ(prepareErrorOf({}), "no input; " + kUsage);
+    EXPECT_EQ(prepareErrorOf({"-o", "x"}), "no input; " + kUsage);
+    EXPECT_EQ(prepareErrorOf({"scan"}), "no -o STUDY_DIR; " + kUsage);
+    EXPECT_EQ(prepareErrorOf({"a", "-o", "x", "--timeout", "0"}),
               "--timeout wants a number of seconds from 1 to 3600, not '0'");
-    EXPECT_EQ(errorOf({"a", "-o", "x", "--aet"}), "--aet needs a value; " + kUsage);
-    EXPECT_EQ(errorOf({"a", "-o", "x", "--step-mm", "zero"}),
+    EXPECT_EQ(prepareErrorOf({"a", "-o", "x", "--aet"}), "--aet needs a value; " + kUsage);
+    EXPECT_EQ(prepareErrorOf({"a", "-o", "x", "--step-mm", "zero"}),
               "--step-mm wants a number of millimetres from 0.1 to 20, not 'zero'");
-    EXPECT_EQ(errorOf({"a", "-o", "x", "--step-mm", "-1"}),
+    EXPECT_EQ(prepareErrorOf({"a", "-o", "x", "--step-mm", "-1"}),
               "--step-mm wants a number of millimetres from 0.1 to 20, not '-1'");
 }
 

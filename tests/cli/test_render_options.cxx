@@ -10,7 +10,7 @@ namespace {
 
 using wvc::RenderOptions;
 
-std::string errorOf(const std::vector<std::string>& args) {
+std::string renderErrorOf(const std::vector<std::string>& args) {
     return wvc::test::parseError(RenderOptions::parse, args);
 }
 
@@ -64,7 +64,7 @@ TEST(RenderOptions, MistakesInItsOwnWords) {
     auto with = [&ok](std::vector<std::string> more) {
         std::vector<std::string> all = ok;
         all.insert(all.end(), more.begin(), more.end());
-        return errorOf(all);
+        return renderErrorOf(all);
     };
     EXPECT_EQ(with({"--frames"}), "--frames needs a value");
     EXPECT_EQ(with({"-o"}), "-o needs a value");
@@ -79,14 +79,15 @@ TEST(RenderOptions, MistakesInItsOwnWords) {
     EXPECT_EQ(with({"--size", "64"}), "--size must be WxH (e.g. 480x480), got '64'");
     EXPECT_EQ(with({"--mapper", "foo"}), "--mapper must be wvc or vtk, got 'foo'");
     EXPECT_EQ(with({"--direction", "up"}), "--direction must be forward or backward, got 'up'");
-    EXPECT_EQ(errorOf({"--view", "axial"}), "missing the STUDY folder argument");
-    EXPECT_EQ(errorOf({"s", "--frames", "0:1"}), "missing --view");
-    EXPECT_EQ(errorOf({"s", "--view", "axial"}), "missing --frames A:B");
-    EXPECT_EQ(errorOf({"s", "--view", "axial", "--frames", "0:1"}), "missing -o OUT_DIR");
-    EXPECT_EQ(errorOf({"s", "--view", "axial", "--frames", "0:1", "-o", "o"}),
+    EXPECT_EQ(renderErrorOf({"--view", "axial"}), "missing the STUDY folder argument");
+    EXPECT_EQ(renderErrorOf({"s", "--frames", "0:1"}), "missing --view");
+    EXPECT_EQ(renderErrorOf({"s", "--view", "axial"}), "missing --frames A:B");
+    EXPECT_EQ(renderErrorOf({"s", "--view", "axial", "--frames", "0:1"}), "missing -o OUT_DIR");
+    EXPECT_EQ(renderErrorOf({"s", "--view", "axial", "--frames", "0:1", "-o", "o"}),
               "missing --size WxH");
-    EXPECT_EQ(errorOf({"s", "--view", "composed", "--frames", "0:1", "-o", "o", "--size", "9x9"}),
-              "--size of a composed frame must be 480x576 or 240x288");
+    EXPECT_EQ(
+        renderErrorOf({"s", "--view", "composed", "--frames", "0:1", "-o", "o", "--size", "9x9"}),
+        "--size of a composed frame must be 480x576 or 240x288");
 }
 
 } // namespace

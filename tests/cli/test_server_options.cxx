@@ -12,7 +12,7 @@ namespace {
 
 using wvc::ServerOptions;
 
-std::string errorOf(const std::vector<std::string>& args) {
+std::string serverErrorOf(const std::vector<std::string>& args) {
     return wvc::test::parseError(ServerOptions::parse, args);
 }
 
@@ -52,22 +52,23 @@ TEST(ServerOptions, HelpPrintsTheUsage) {
 }
 
 TEST(ServerOptions, MistakesInItsOwnWords) {
-    EXPECT_EQ(errorOf({"study", "--port"}), "--port needs a value");
-    EXPECT_EQ(errorOf({"study", "--bogus"}), "unknown option --bogus (see --help)");
-    EXPECT_EQ(errorOf({"a", "b"}), "more than one study folder given: b");
-    EXPECT_EQ(errorOf({}), "no study folder given (see --help)");
-    EXPECT_EQ(errorOf({"s", "--port", "70000"}),
+    EXPECT_EQ(serverErrorOf({"study", "--port"}), "--port needs a value");
+    EXPECT_EQ(serverErrorOf({"study", "--bogus"}), "unknown option --bogus (see --help)");
+    EXPECT_EQ(serverErrorOf({"a", "b"}), "more than one study folder given: b");
+    EXPECT_EQ(serverErrorOf({}), "no study folder given (see --help)");
+    EXPECT_EQ(serverErrorOf({"s", "--port", "70000"}),
               "--port needs a number from 0 to 65535, not '70000'");
-    EXPECT_EQ(errorOf({"s", "--viewer-codec", "gif"}),
+    EXPECT_EQ(serverErrorOf({"s", "--viewer-codec", "gif"}),
               "--viewer-codec needs one of raw zlib png jpeg fs fs-png ccc ccc-zlib, not 'gif'");
-    EXPECT_EQ(errorOf({"s", "--viewer-size", "big"}),
+    EXPECT_EQ(serverErrorOf({"s", "--viewer-size", "big"}),
               "--viewer-size needs full, half or auto, not 'big'");
-    EXPECT_EQ(errorOf({"s", "--tls-cert", "c.pem"}),
+    EXPECT_EQ(serverErrorOf({"s", "--tls-cert", "c.pem"}),
               "--tls-cert and --tls-key must be given together");
-    EXPECT_EQ(errorOf({"s", "--token", std::string(257, 't')}), "--token is longer than 256 bytes");
-    EXPECT_EQ(errorOf({"s", "--max-connections", "-3"}),
+    EXPECT_EQ(serverErrorOf({"s", "--token", std::string(257, 't')}),
+              "--token is longer than 256 bytes");
+    EXPECT_EQ(serverErrorOf({"s", "--max-connections", "-3"}),
               "--max-connections needs a number from 0 (no cap) to 1000000, not '-3'");
-    EXPECT_EQ(errorOf({"s", "--max-connections-per-address", "x"}),
+    EXPECT_EQ(serverErrorOf({"s", "--max-connections-per-address", "x"}),
               "--max-connections-per-address needs a number from 0 (no cap) to 1000000, not 'x'");
 }
 

@@ -12,6 +12,13 @@ wvc_add_test(NAME test_prepare_segmenter LABEL unit TIMEOUT 60
 wvc_add_test(NAME test_prepare_study_folder LABEL unit TIMEOUT 60
   SOURCES test_study_folder.cxx
   LIBS wvc_prepare_test_support wvc_study GTest::gtest_main)
+if(WVC_SANITIZE STREQUAL "address")
+  # VTK's XML writer leaks on a failed write (tests/sanitizers/lsan.supp). VTK is built
+  # without frame pointers, so the fast unwinder stops in libvtkIOXML before the function the
+  # suppression names: this test (it renders nothing) unwinds each allocation in full.
+  set_property(TEST test_prepare_study_folder APPEND PROPERTY ENVIRONMENT_MODIFICATION
+    "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+endif()
 if(TARGET wvc_phantom)
   wvc_add_test(NAME test_prepare_app LABEL app TIMEOUT 240
     SOURCES test_prepare_app.cxx

@@ -17,7 +17,7 @@ using namespace wvc;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPiRadians = 3.14159265358979323846;
 
 /// Marks every element of the flat wall (x = 19 layer) seen except where `unseen(y, z)`.
 void markAllBut(const SurfaceElements& e, SeenMarks& marks,
@@ -51,7 +51,7 @@ TEST(MissedRegions, ADiscAndAStripOnAFlatWall) {
     const auto listed = finder.find(marks, MissedRegionFinder::kListedMinDiameterMm);
     ASSERT_EQ(listed.size(), 1u); // the strip is too thin for a 5 mm polyp
     const MissedRegion& disc = listed[0];
-    EXPECT_NEAR(disc.areaMm2, kPi * 25.0, 0.15 * kPi * 25.0);
+    EXPECT_NEAR(disc.areaMm2, kPiRadians * 25.0, 0.15 * kPiRadians * 25.0);
     EXPECT_NEAR(disc.minDiameterMm, 10.0, 1.5);
     EXPECT_NEAR(disc.maxDiameterMm, 10.0, 1.5);
     EXPECT_LT(glm::distance(disc.centerMm, glm::dvec3(19, 20, 15)), 1.0);

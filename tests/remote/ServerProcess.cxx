@@ -36,6 +36,12 @@ std::string scratchDir(const std::string& name) {
     return dir.string();
 }
 
+int scaledMs(int ms) {
+    const std::string text = env("WVC_TEST_TIME_SCALE");
+    const double scale = text.empty() ? 1.0 : std::atof(text.c_str());
+    return scale > 1.0 ? static_cast<int>(ms * scale) : ms;
+}
+
 ServerProcess::ServerProcess(const std::string& study, const std::vector<std::string>& args,
                              const std::string& scratch) {
     stderrPath_ = (std::filesystem::path(scratch) / "server-stderr.txt").string();
@@ -45,13 +51,13 @@ ServerProcess::ServerProcess(const std::string& study, const std::vector<std::st
         list << QString::fromStdString(a);
     const std::string program = (std::filesystem::path(env("WVC_BIN_DIR")) / "wvc-server").string();
     process_.start(QString::fromStdString(program), list);
-    if (!process_.waitForStarted(10000))
+    if (!process_.waitForStarted(scaledMs(10000)))
         return;
     // The first stdout line, within 60 s (reading the study and creating the GL context).
     QElapsedTimer waited;
     waited.start();
     while (!process_.canReadLine() && process_.state() == QProcess::Running &&
-           waited.elapsed() < 60000)
+           waited.elapsed() < scaledMs(60000))
         process_.waitForReadyRead(1000);
     readyLine_ = process_.readLine().trimmed().toStdString();
     const QRegularExpression re("^listening on (\\S+):(\\d+) token (\\S+)$");

@@ -55,5 +55,9 @@ long processRssKiB(qint64 pid);
 std::string smallStudyDir();
 /// A fresh scratch folder under WVC_TEST_TMP.
 std::string scratchDir(const std::string& name);
+/// `ms` times WVC_TEST_TIME_SCALE (a number >= 1; 1 when unset). scripts/test.sh sets it for
+/// its sanitizer passes, whose programs start several times slower; the regular suite runs
+/// with 1. Only for waits on a program starting or finishing, never for what a test measures.
+int scaledMs(int ms);
 
 } // namespace wvc::test
