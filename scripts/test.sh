@@ -65,7 +65,14 @@ sanitizer_pass() {
     # (tests/remote/ServerProcess.h, scaledMs); what the tests measure is not scaled.
     case "$kind" in
     address) export WVC_TEST_TIME_SCALE=3 ;;
-    thread) export WVC_TEST_TIME_SCALE=10 ;;
+    thread)
+      export WVC_TEST_TIME_SCALE=5
+      # VTK's SMP tools on std::thread instead of TBB: TBB is not built with TSan, so TSan
+      # does not see its workers' joins, and every voxel a worker wrote (the display CT,
+      # the surface elements) was a suppressed race report of its own; those reports made
+      # wvc-server take over a minute to start. std::thread's joins and locks it sees.
+      export VTK_SMP_BACKEND_IN_USE=STDThread
+      ;;
     esac
     # A small quarantine (ASan keeps freed memory from reuse for a while, 256 MiB by
     # default): the tests that bound the server's memory then measure the server, not ASan.
