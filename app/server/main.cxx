@@ -4,6 +4,7 @@
 
 #include "wvc/core/Error.h"
 #include "wvc/reading/StudyReading.h"
+#include "wvc/rendering/GlDriverPin.h"
 #include "wvc/rendering/StudyFrameSource.h"
 #include "wvc/server/RenderWorker.h"
 #include "wvc/server/StreamServer.h"
@@ -136,6 +137,9 @@ int run(int argc, char** argv) {
         flushBriefly(app); // lets the "shutting down" refusals reach the clients
         std::cerr << "wvc-server: stopped" << std::endl;
     }
+    // No OpenGL context is made after this: the driver may stay loaded to the end, so that
+    // what it holds is not lost when the worker's render window closes (GlDriverPin.h).
+    wvc::GlDriverPin::pinLoadedDrivers();
     return code;
 }
 

@@ -1,9 +1,8 @@
-#include "GlDriverPin.h"
+#include "wvc/rendering/GlDriverPin.h"
 
 #include <dlfcn.h>
 #include <link.h>
 
-#include <atomic>
 #include <string>
 #include <vector>
 
@@ -29,16 +28,10 @@ std::vector<std::string> loadedDriverPaths() {
 } // namespace
 
 void GlDriverPin::pinLoadedDrivers() {
-    static std::atomic<bool> pinned{false};
-    if (pinned.load(std::memory_order_acquire))
-        return;
     // Opened again without loading (it is loaded), never closed: NODELETE holds even after
-    // libGL's own dlclose. The handle is deliberately kept.
-    bool any = false;
+    // libGL's own dlclose. The handles are deliberately kept.
     for (const std::string& path : loadedDriverPaths())
-        any = dlopen(path.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE) != nullptr || any;
-    if (any)
-        pinned.store(true, std::memory_order_release);
+        dlopen(path.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
 }
 
 } // namespace wvc

@@ -1,6 +1,5 @@
 #include "ViewCanvas.h"
 
-#include "GlDriverPin.h"
 #include "wvc/core/Error.h"
 
 #include <vtkFloatArray.h>
@@ -64,7 +63,6 @@ void ViewCanvas::render() {
         throw RenderingError("no X display for OpenGL rendering (set DISPLAY or run under "
                              "xvfb-run)");
     window_->Render();
-    GlDriverPin::pinLoadedDrivers(); // loaded by the first Render
 }
 
 RgbImage ViewCanvas::readColors(const OverlayClip& tile) {
