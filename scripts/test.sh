@@ -80,7 +80,7 @@ sanitizer_pass() {
     export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
-    cd "$build"
+    cd "$build" || exit
     "${xvfb[@]}" ctest --output-on-failure -j 2 "${select[@]}" "$@"
   )
 }
