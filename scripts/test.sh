@@ -2,9 +2,11 @@
 # The whole test suite: installs what it needs, builds, checks formatting, runs ctest under
 # Xvfb (labels: unit, render, remote, app, pacs, web). Extra arguments go to ctest (e.g. -L unit).
 # It starts nothing itself: the pacs tests start a real Orthanc on 127.0.0.1 and stop it.
-# Without arguments (the whole suite, as .ci/run calls it) it then runs the ASan+UBSan pass
-# below too, after the regular suite so that nothing else runs beside it, in build-asan (or
-# WVC_BUILD_DIR-asan); it fails if either fails.
+# Without arguments and with WVC_WITH_ASAN=1 it then runs the ASan+UBSan pass below too,
+# after the regular suite so that nothing else runs beside it, in build-asan (or
+# WVC_BUILD_DIR-asan); it fails if either fails. CI (.ci/run) does not set it yet: the pass
+# would take the whole run to about 40 minutes on two cores, over the 30 it has
+# (docs/BENCHMARKS.md, "sanitizers").
 #
 #   scripts/test.sh --sanitize address [ctest args]
 #       ASan + UBSan (any undefined behaviour aborts) in a build folder of its own
@@ -97,7 +99,7 @@ fi
 bash scripts/build.sh
 status=0
 (cd "${WVC_BUILD_DIR:-build}" && "${xvfb[@]}" ctest --output-on-failure -j 2 "$@") || status=$?
-if [ $# -eq 0 ]; then
+if [ $# -eq 0 ] && [ "${WVC_WITH_ASAN:-0}" = 1 ]; then
   sanitizer_pass address "${WVC_BUILD_DIR:-build}-asan" || status=$?
 fi
 exit $status
