@@ -157,20 +157,7 @@ double MissedRegionFinder::depthToEdge(const MissedRegion& region, const std::ve
 }
 
 bool MissedRegionFinder::clearLine(const glm::dvec3& from, const glm::dvec3& to) const {
-    const LumenGrid& g = elements_.grid();
-    const double step = 0.5 * std::min({g.spacingMm[0], g.spacingMm[1], g.spacingMm[2]});
-    const double length = glm::distance(from, to);
-    // The last voxel before the target may graze the wall's corners.
-    const double until = length - 1.5 * elements_.elementSizeMm();
-    for (double t = 0.0; t < until; t += step) {
-        const glm::dvec3 p = from + (to - from) * (t / length);
-        int ijk[3];
-        for (int a = 0; a < 3; ++a)
-            ijk[a] = static_cast<int>(std::lround((p[a] - g.originMm[a]) / g.spacingMm[a]));
-        if (!g.lumen(ijk[0], ijk[1], ijk[2]))
-            return false;
-    }
-    return true;
+    return elements_.clearLine(from, to);
 }
 
 int MissedRegionFinder::viewpoint(const glm::dvec3& targetMm) const {

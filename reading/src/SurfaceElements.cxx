@@ -351,4 +351,20 @@ const std::uint32_t* SurfaceElements::neighbours(int element, int& n) const {
     return neighbourList_.data() + first;
 }
 
+bool SurfaceElements::clearLine(const glm::dvec3& from, const glm::dvec3& to) const {
+    const LumenGrid& g = grid_;
+    const double step = 0.5 * std::min({g.spacingMm[0], g.spacingMm[1], g.spacingMm[2]});
+    const double length = glm::distance(from, to);
+    const double until = length - 1.5 * elementSizeMm();
+    for (double t = 0.0; t < until; t += step) {
+        const glm::dvec3 p = from + (to - from) * (t / length);
+        int ijk[3];
+        for (int a = 0; a < 3; ++a)
+            ijk[a] = static_cast<int>(std::lround((p[a] - g.originMm[a]) / g.spacingMm[a]));
+        if (!g.lumen(ijk[0], ijk[1], ijk[2]))
+            return false;
+    }
+    return true;
+}
+
 } // namespace wvc

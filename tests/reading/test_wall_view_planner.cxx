@@ -25,9 +25,9 @@ using namespace wvc;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPiForPlanner = 3.14159265358979323846;
 
-std::vector<glm::dvec3> cameras(const Study& s) {
+std::vector<glm::dvec3> plannerCameras(const Study& s) {
     std::vector<glm::dvec3> out;
     for (const auto& p : s.path)
         out.emplace_back(p.xyzMm[0], p.xyzMm[1], p.xyzMm[2]);
@@ -50,7 +50,7 @@ bool onBackFace(const glm::dvec3& p) {
 
 double degreesBetween(const glm::dvec3& a, const glm::dvec3& b) {
     return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)) *
-           180.0 / kPi;
+           180.0 / kPiForPlanner;
 }
 
 /// Renders the flat wall (x = 19.8, where the iso-surface lies) from a planned view and
@@ -81,7 +81,7 @@ TEST(WallViewPlanner, TheBackOfARidgeIsViewedFromTheStopItFaces) {
         }
     }
     ASSERT_GT(back.size(), 20u);
-    const WallViewPlanner planner(e, cameras(s), centerlineStops(s));
+    const WallViewPlanner planner(e, plannerCameras(s), centerlineStops(s));
     const PlannedView view = planner.bestView(back, marks);
     ASSERT_GE(view.cameraIndex, 0);
     // The nearest stops (z 30..32) see the face edge-on; it faces the stops beyond z 34.
@@ -126,7 +126,7 @@ TEST(UnseenWallSweep, ScatteredSpecksAreShownWithFewViews) {
             marks.mark(i, kSeenForward);
     }
     ASSERT_GT(specks, 400);
-    const WallViewPlanner planner(e, cameras(s), centerlineStops(s));
+    const WallViewPlanner planner(e, plannerCameras(s), centerlineStops(s));
     UnseenWallSweep sweep(planner, marks);
     EXPECT_EQ(sweep.outOfViewCount(), 0);
     int views = 0;
@@ -147,7 +147,7 @@ TEST(UnseenWallSweep, AViewThatShowsNothingIsNotOfferedAgain) {
     const Study s = test::flatWallStudy(20.0);
     const SurfaceElements e(lumenGridOf(s));
     const SeenMarks marks(e); // nothing seen, and no frame will mark anything
-    const WallViewPlanner planner(e, cameras(s), centerlineStops(s));
+    const WallViewPlanner planner(e, plannerCameras(s), centerlineStops(s));
     UnseenWallSweep sweep(planner, marks);
     std::set<std::pair<int, std::array<double, 3>>> offered;
     int views = 0;
@@ -183,7 +183,7 @@ TEST(UnseenWallSweep, WallNoStopCanSeeIsOutOfView) {
             marks.mark(i, kSeenForward);
     }
     ASSERT_GT(pocket, 100.0); // about 4 pi r^2 = 201 mm^2
-    const WallViewPlanner planner(e, cameras(s), centerlineStops(s));
+    const WallViewPlanner planner(e, plannerCameras(s), centerlineStops(s));
     UnseenWallSweep sweep(planner, marks);
     EXPECT_NEAR(sweep.outOfViewMm2(), pocket, 1e-3);
     EXPECT_LT(sweep.next(marks).cameraIndex, 0);

@@ -47,6 +47,10 @@ public:
     float areaMm2(int element) const { return area_[static_cast<std::size_t>(element)]; }
     /// Mean voxel edge (mm): the size an element stands for.
     double elementSizeMm() const;
+    /// Whether the line from `from` to a wall point `to` (mm) runs through lumen voxels all
+    /// the way to within 1.5 elements of it (the last voxel before the wall may graze its
+    /// corners): nothing stands between an eye and that wall point.
+    bool clearLine(const glm::dvec3& from, const glm::dvec3& to) const;
 
     /// The element a ray's first visible wall point belongs to: from `hitMm` (where the
     /// rendered wall became opaque along the unit direction `rayDir`), the last lumen voxel
