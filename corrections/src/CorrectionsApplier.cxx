@@ -95,32 +95,30 @@ CenterlineResult route(const Study& study, const std::vector<float>& distanceMm,
 /// The corrected lumen: the prepared one itself when no region is included or excluded (the
 /// applier never writes into a lumen it handed out), the cache's when it was edited with the
 /// same regions from the same prepared lumen, else an edited copy.
-vtkSmartPointer<vtkImageData> correctedLumen(const Study& study, vtkImageData* prepared,
-                                             const Corrections& c,
-                                             const CorrectionsApplier::Options& o,
-                                             CorrectionsCache::State& state,
-                                             CorrectionOutcome& outcome) {
+vtkSmartPointer<vtkImageData>
+correctedLumen(const Study& study, vtkImageData* prepared, const Corrections& c,
+               const std::vector<std::uint8_t>& what, const CorrectionsApplier::Options& o,
+               CorrectionsCache::State::LumenEdit& last, CorrectionOutcome& outcome) {
     if (c.include.empty() && c.exclude.empty())
         return prepared;
-    if (state.edited && state.editedFrom == prepared && state.editedInclude == c.include &&
-        state.editedExclude == c.exclude && state.editedGrowVoxels == o.growVoxels &&
-        state.editedBoundaryHu == o.boundaryHu && state.editedGasHu == o.gasHu) {
-        outcome.voxelsAdded = state.editedAdded;
-        outcome.voxelsRemoved = state.editedRemoved;
-        return state.edited;
+    if (last.lumen && last.from == prepared && last.include == c.include &&
+        last.exclude == c.exclude && last.growVoxels == o.growVoxels &&
+        last.boundaryHu == o.boundaryHu && last.gasHu == o.gasHu) {
+        outcome.voxelsAdded = last.added;
+        outcome.voxelsRemoved = last.removed;
+        return last.lumen;
     }
-    const std::vector<std::uint8_t> what = actions(study, c);
     vtkSmartPointer<vtkImageData> lumen = copyOf(prepared);
     LumenEditor(study, lumen, o).apply(what, outcome);
-    state.edited = lumen;
-    state.editedFrom = prepared;
-    state.editedInclude = c.include;
-    state.editedExclude = c.exclude;
-    state.editedGrowVoxels = o.growVoxels;
-    state.editedBoundaryHu = o.boundaryHu;
-    state.editedGasHu = o.gasHu;
-    state.editedAdded = outcome.voxelsAdded;
-    state.editedRemoved = outcome.voxelsRemoved;
+    last = {prepared,
+            lumen,
+            c.include,
+            c.exclude,
+            o.growVoxels,
+            o.boundaryHu,
+            o.gasHu,
+            outcome.voxelsAdded,
+            outcome.voxelsRemoved};
     return lumen;
 }
 
@@ -231,7 +229,8 @@ CorrectionOutcome CorrectionsApplier::apply(Study& study, const Corrections& cor
                                             const Options& options, const Progress& progress,
                                             CorrectionsCache* cache) {
     checkPrepared(study);
-    actions(study, corrections); // unknown region ids are refused before anything changes
+    // Unknown region ids are refused before anything changes.
+    const std::vector<std::uint8_t> what = actions(study, corrections);
     CorrectionsCache once;
     CorrectionsCache::State& state = (cache ? *cache : once).state();
     std::lock_guard<std::mutex> turn(state.turn);
@@ -240,7 +239,7 @@ CorrectionOutcome CorrectionsApplier::apply(Study& study, const Corrections& cor
     vtkSmartPointer<vtkImageData> prepared =
         study.preparedLumen ? study.preparedLumen : study.lumen;
     const vtkImageData* incoming = study.lumen;
-    study.lumen = correctedLumen(study, prepared, corrections, options, state, outcome);
+    study.lumen = correctedLumen(study, prepared, corrections, what, options, state.edit, outcome);
     const bool sameLumen = study.lumen.Get() == incoming;
     study.preparedLumen = corrections.empty() ? nullptr : prepared;
     outcome.timingsS["lumen"] = secondsSince(start);

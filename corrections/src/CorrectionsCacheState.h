@@ -22,13 +22,15 @@ struct CorrectionsCache::State {
     DistanceField::Fields fields;         ///< its exact distances (bytes and mm)
     vtkSmartPointer<vtkPolyData> surface; ///< its surface
     CenterlineCache centerline;           ///< piece routes of the last centerline
-    /// The last lumen edited from a prepared one, and what it was edited with: the same
-    /// regions included and excluded from the same prepared lumen give the same lumen.
-    vtkSmartPointer<vtkImageData> edited, editedFrom;
-    std::vector<int> editedInclude, editedExclude;
-    int editedGrowVoxels = 0;
-    double editedBoundaryHu = 0, editedGasHu = 0;
-    long long editedAdded = 0, editedRemoved = 0; ///< what that edit added and took away
+    /// @brief The last lumen edited from a prepared one, and what it was edited with: the
+    /// same regions and growth from the same prepared lumen give the same lumen.
+    struct LumenEdit {
+        vtkSmartPointer<vtkImageData> from, lumen;
+        std::vector<int> include, exclude;
+        int growVoxels = 0;
+        double boundaryHu = 0, gasHu = 0;
+        long long added = 0, removed = 0; ///< what the edit added and took away
+    } edit;
 };
 
 } // namespace wvc

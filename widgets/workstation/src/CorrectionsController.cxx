@@ -41,22 +41,33 @@ void CorrectionsController::setStudy(std::shared_ptr<const Study> study, const Q
     }
     history_ = CorrectionHistory(start);
     emit historyChanged();
-    // The first re-run waits for the warm-up (the cache takes turns); a warm-up that fails
-    // leaves the cache empty, and that re-run then computes everything.
     cache_ = std::make_shared<CorrectionsCache>();
-    if (study_ && study_->lumen && study_->ct)
-        warming_ = QtConcurrent::run([cache = cache_, base = study_, c = history_.current()] {
-            try {
-                CorrectionsApplier::warm(*base, c, *cache, CorrectionsApplier::Options{});
-            } catch (const std::exception&) {
-            }
-        });
+    warmStarted_ = false;
+    if (mode_ != Mode::Navigate)
+        warmCache();
+}
+
+void CorrectionsController::warmCache() {
+    // Once per study, when the reader first picks a correction tool (not when the study
+    // opens: most readings correct nothing). The first re-run waits for it (the cache takes
+    // turns); a warm-up that fails leaves the cache empty, and that re-run computes everything.
+    if (warmStarted_ || !study_ || !study_->lumen || !study_->ct)
+        return;
+    warmStarted_ = true;
+    warming_ = QtConcurrent::run([cache = cache_, base = study_, c = history_.current()] {
+        try {
+            CorrectionsApplier::warm(*base, c, *cache, CorrectionsApplier::Options{});
+        } catch (const std::exception&) {
+        }
+    });
 }
 
 void CorrectionsController::setMode(Mode mode) {
     if (mode == mode_)
         return;
     mode_ = mode;
+    if (mode != Mode::Navigate)
+        warmCache();
     emit modeChanged(mode);
 }
 
@@ -134,6 +145,7 @@ void CorrectionsController::startRerun() {
     if (!study_)
         return;
     pending_ = false;
+    warmStarted_ = true; // a re-run fills the cache itself
     watcher_.setFuture(QtConcurrent::run([this, base = study_, c = history_.current(), f = folder_,
                                           cache = cache_] { return rerun(base, c, f, cache); }));
 }

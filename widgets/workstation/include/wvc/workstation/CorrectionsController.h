@@ -21,9 +21,10 @@ namespace wvc {
 /// @brief Owns the CorrectionHistory of the open study. Each edit re-applies the whole
 /// corrections to a copy of the study on a worker thread (CorrectionsApplier), writes the
 /// changed files and corrections.json (StudyFolder::writeCorrected, atomically), then
-/// emits corrected() on the UI thread. Edits made meanwhile are applied after it. When a
-/// study opens, a CorrectionsCache is warmed for it in the background, so that every re-run
-/// (the first too) transforms distances only around its edit and routes only what changed.
+/// emits corrected() on the UI thread. Edits made meanwhile are applied after it. When the
+/// reader first picks a correction tool, a CorrectionsCache is warmed for the study in the
+/// background, so that every re-run (the first too) transforms distances only around its edit
+/// and routes only what changed.
 class CorrectionsController : public QObject {
     Q_OBJECT
 public:
@@ -69,6 +70,7 @@ private:
     };
     void edited();
     void startRerun();
+    void warmCache();
     void finish();
     Outcome rerun(std::shared_ptr<const Study> base, Corrections corrections, QString folder,
                   std::shared_ptr<CorrectionsCache> cache);
@@ -81,6 +83,7 @@ private:
     QFutureWatcher<Outcome> watcher_;
     std::shared_ptr<CorrectionsCache> cache_; ///< of the open study
     QFuture<void> warming_;                   ///< the cache's warm-up
+    bool warmStarted_ = false;
 };
 
 } // namespace wvc
