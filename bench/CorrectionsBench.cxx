@@ -2,7 +2,7 @@
 /// @brief `wvc-bench corrections [--size full|medium|small] [--seed N]`: the radiologist's
 /// correction round trip on a phantom with a stomach and kissing loops (include the dropped
 /// stomach, add a waypoint, undo), each re-run timed by stage beside the preparation itself.
-/// As in the workstation, the re-runs share a CorrectionsCache warmed when the study opens
+/// As in the workstation, the re-runs share a CorrectionsCache warmed before the first edit
 /// (timed on its own line): each transforms the distances only around its edit and routes
 /// only the pieces it changed. A first row without the cache shows what that saves.
 
@@ -110,8 +110,8 @@ int runCorrectionsBench(int argc, char** argv) {
     auto warmStart = Clock::now();
     wvc::CorrectionsApplier::warm(study, history.current(), cache,
                                   wvc::CorrectionsApplier::Options{});
-    std::printf("%-26s %.2f s (in the background when the study opens)\n", "warm-up",
-                std::chrono::duration<double>(Clock::now() - warmStart).count());
+    std::printf("%-26s %.2f s (in the background when a correction tool is first picked)\n",
+                "warm-up", std::chrono::duration<double>(Clock::now() - warmStart).count());
     double slowest = 0;
     const auto row = [&](const char* edit) {
         const double seconds = applyTimed(study, history.current(), o, &cache);

@@ -62,7 +62,8 @@ public:
                                    CorrectionsCache* cache = nullptr);
     /// Fills `cache` for the study as it stands, `applied` being the corrections it was made
     /// with: its lumen's exact distances and its pieces' routes. A workstation does this in the
-    /// background when a study opens, so that the first correction is as quick as the rest.
+    /// background when the reader first picks a correction tool, so that the first correction is as
+    /// quick as the rest.
     static void warm(const Study& study, const Corrections& applied, CorrectionsCache& cache,
                      const Options& options, const Progress& progress = {});
     static CorrectionOutcome apply(Study& study, const Corrections& corrections) {

@@ -10,9 +10,9 @@ namespace wvc {
 /// distance field of the lumen it ended with (the next one transforms only around its own
 /// edit, DistanceFieldUpdate), that lumen's surface, and the centerline's piece routes
 /// (CenterlineCache). Filled by CorrectionsApplier::warm (a workstation does that in the
-/// background when a study opens) or by the first re-run. Thread-safe: a re-run and a warm-up
-/// take their turns. The lumen images a re-run makes are not changed afterwards, so the cache
-/// keeps the last one by reference.
+/// background when the reader first picks a correction tool) or by the first re-run. Thread-safe: a
+/// re-run and a warm-up take their turns. The lumen images a re-run makes are not changed
+/// afterwards, so the cache keeps the last one by reference.
 class CorrectionsCache {
 public:
     CorrectionsCache();
