@@ -1,8 +1,9 @@
 # libFuzzer targets. libFuzzer needs clang and the main build uses g++, so each target is one
 # clang++ command over its sources (-fsanitize=fuzzer,address,undefined), linked against the
-# system libraries it needs. Each registers two ctests: NAME (8 s of fuzzing from its
-# checked-in seed corpus into an emptied scratch corpus, with a fixed seed so that a run
-# repeats: exploring is scripts/fuzz.sh's job) and, when tests/fuzz/regressions/NAME holds
+# system libraries it needs. Each registers two ctests: NAME (RUNS inputs, a few seconds of
+# fuzzing from its checked-in seed corpus into an emptied scratch corpus, with a fixed seed
+# and a fixed count, not a time, so that a run repeats exactly on any machine under any load:
+# exploring is scripts/fuzz.sh's job) and, when tests/fuzz/regressions/NAME holds
 # inputs, NAME_regressions (each input once: every crash a fuzzer found stays fixed).
 # build/fuzzers.txt lists them for scripts/fuzz.sh. Not built in sanitizer builds (they are
 # instrumented already) or where clang++ cannot link libFuzzer.
@@ -26,9 +27,9 @@ endif()
 file(WRITE ${CMAKE_BINARY_DIR}/fuzzers.txt "")
 
 # wvc_add_fuzzer(NAME n LABEL l CORPUS dir SOURCES ... [INCLUDES ...] [LIBS ...]
-#                [MAX_LEN bytes] [RSS_MB mb])
+#                RUNS count [MAX_LEN bytes] [RSS_MB mb])
 function(wvc_add_fuzzer)
-  cmake_parse_arguments(F "" "NAME;LABEL;CORPUS;MAX_LEN;RSS_MB" "SOURCES;INCLUDES;LIBS" ${ARGN})
+  cmake_parse_arguments(F "" "NAME;LABEL;CORPUS;RUNS;MAX_LEN;RSS_MB" "SOURCES;INCLUDES;LIBS" ${ARGN})
   if(NOT WVC_FUZZING)
     return()
   endif()
@@ -44,6 +45,9 @@ function(wvc_add_fuzzer)
     COMMENT "Building ${F_NAME} with ${WVC_CLANGXX}"
     VERBATIM COMMAND_EXPAND_LISTS)
   add_custom_target(${F_NAME}_build ALL DEPENDS ${out})
+  if(NOT F_RUNS)
+    message(FATAL_ERROR "wvc_add_fuzzer(${F_NAME}): RUNS is needed")
+  endif()
   if(NOT F_RSS_MB)
     set(F_RSS_MB 2048)
   endif()
@@ -55,7 +59,7 @@ function(wvc_add_fuzzer)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/${F_NAME}-work)
   set(lsan "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitizers/lsan.supp")
   add_test(NAME ${F_NAME}
-    COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && exec env ${lsan} '${out}' -seed=1 -max_total_time=8 -print_final_stats=1 ${option_text} '${work}' '${F_CORPUS}'")
+    COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && exec env ${lsan} '${out}' -seed=1 -runs=${F_RUNS} -print_final_stats=1 ${option_text} '${work}' '${F_CORPUS}'")
   set_tests_properties(${F_NAME} PROPERTIES LABELS "${F_LABEL};fuzz" TIMEOUT 180)
   set(regressions ${CMAKE_SOURCE_DIR}/tests/fuzz/regressions/${F_NAME})
   file(GLOB found ${regressions}/*)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target (the list is build/fuzzers.txt, written by cmake) for SECONDS
-# each, longer than the 8 s (fixed seed) the test suite gives them: scripts/fuzz.sh [SECONDS] (300 by
-# default). Each starts from its checked-in seed corpus (tests/fuzz/corpus/NAME) plus what
-# earlier runs found (build/fuzz/NAME/corpus); crash, leak, out-of-memory and timeout
+# each, longer than the few seconds (a fixed seed and count) the test suite gives them:
+# scripts/fuzz.sh [SECONDS] (300 by default). Each starts from its checked-in seed corpus
+# (tests/fuzz/corpus/NAME) plus what earlier runs found (build/fuzz/NAME/corpus); crash, leak, out-of-memory and timeout
 # inputs go to build/fuzz/NAME/. Once a finding is fixed, keep its input as a regression
 # test in tests/fuzz/regressions/NAME (ctest NAME_regressions runs each such input once).
 # Exits 1 when a target found something.

@@ -3,6 +3,8 @@
 
 #include "StudyVtkFiles.h"
 
+#include "VtkXmlFileCheck.h"
+
 #include "wvc/core/Error.h"
 
 #include <vtkErrorCode.h>
@@ -129,6 +131,7 @@ template <class Writer> void writeFile(const std::string& path, vtkDataObject* d
 template <class Reader, class Data> vtkSmartPointer<Data> readChecked(const std::string& path) {
     if (!isRegularFile(path))
         throw InputError("study file " + baseName(path) + " is missing");
+    checkVtkXmlFile(path, "study file " + baseName(path)); // before VTK allocates what it says
     StudyMessageCapture capture;
     auto reader = vtkSmartPointer<Reader>::New();
     reader->SetFileName(path.c_str());

@@ -120,6 +120,17 @@ void VolumeFileHeader::checkMetaImageLine(const std::string& line) {
         badLine_ = "a header field whose name is not letters, digits and underscores";
 }
 
+namespace {
+
+/// Whether `text` is a whole number from 1 to 16 (an axis or channel count).
+bool isSmallWholeNumber(const std::string& text) {
+    return !text.empty() && text.size() <= 2 &&
+           std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); }) &&
+           std::stoi(text) >= 1 && std::stoi(text) <= 16;
+}
+
+} // namespace
+
 void VolumeFileHeader::checkMetaImageStructure(const std::string& name) const {
     if (!badLine_.empty())
         throw InputError(name + " is not a MetaImage file (" + badLine_ + ")");
@@ -130,6 +141,14 @@ void VolumeFileHeader::checkMetaImageStructure(const std::string& name) const {
     for (const auto& [key, shown] : required)
         if (!fields_.count(key))
             throw InputError(name + " has no " + shown + " field in its header");
+    // MetaIO reads NDims values for each per-axis field and allocates the channels per voxel
+    // as the header says: a huge count made it loop for hours (fuzz_volume_files found it).
+    if (!isSmallWholeNumber(ndims_))
+        throw InputError(name + " has no usable NDims (\"" + ndims_.substr(0, 32) +
+                         "\"; 1 to 16 axes)");
+    if (fields_.count("elementnumberofchannels") && !isSmallWholeNumber(channels_))
+        throw InputError(name + " has no usable ElementNumberOfChannels (\"" +
+                         channels_.substr(0, 32) + "\"; 1 to 16)");
 }
 
 void VolumeFileHeader::parseField(const std::string& key, const std::string& value,
@@ -140,6 +159,10 @@ void VolumeFileHeader::parseField(const std::string& key, const std::string& val
         encoding_ = lower;
     if (!metaImage_ && key == "dimension")
         dimension_ = lower;
+    if (metaImage_ && key == "ndims")
+        ndims_ = lower;
+    if (metaImage_ && key == "elementnumberofchannels")
+        channels_ = lower;
     if (!metaImage_ && key == "sizes") {
         sizes_ = lower;
         sizesBeforeDimension_ = sizesBeforeDimension_ || dimension_.empty();

@@ -56,6 +56,8 @@ private:
     std::string encoding_;              ///< NRRD encoding, lower case
     std::string dimension_;             ///< NRRD dimension, lower case
     std::string sizes_;                 ///< NRRD sizes, lower case
+    std::string ndims_;                 ///< MetaImage NDims, lower case
+    std::string channels_;              ///< MetaImage ElementNumberOfChannels, lower case
     bool sizesBeforeDimension_ = false; ///< NRRD: VTK reads sizes as long as dimension says
     std::string badLine_;               ///< MetaImage: why the first malformed line is
     bool controlByte_ = false;          ///< NRRD: a header line holds a control byte

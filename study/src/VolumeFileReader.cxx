@@ -3,7 +3,7 @@
 #include "NiftiHeaderCheck.h"
 #include "VolumeChecks.h"
 #include "VolumeFileHeader.h"
-#include "VtiCompressionCheck.h"
+#include "VtkXmlFileCheck.h"
 
 #include "wvc/core/Error.h"
 
@@ -191,7 +191,7 @@ LoadedVolume VolumeFileReader::read(const Progress& progress) {
     if (format_ == Format::Nifti)
         checkNiftiHeader(path_, name_);
     if (format_ == Format::Vti)
-        checkVtiCompression(path_, name_);
+        checkVtkXmlFile(path_, name_);
     vtkImageData* image = runReader(reader, header.get(), progress);
     int dims[3];
     image->GetDimensions(dims);

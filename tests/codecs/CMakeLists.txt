@@ -15,7 +15,7 @@ get_target_property(codecs_dir wvc_codecs SOURCE_DIR)
 get_target_property(core_dir wvc_core SOURCE_DIR)
 file(GLOB codec_sources ${codecs_dir}/src/*.cxx)
 wvc_add_fuzzer(NAME fuzz_codec_decoders LABEL unit
-  CORPUS ${CMAKE_SOURCE_DIR}/tests/fuzz/corpus/fuzz_codec_decoders
+  RUNS 400000 CORPUS ${CMAKE_SOURCE_DIR}/tests/fuzz/corpus/fuzz_codec_decoders
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_codec_decoders.cxx ${codec_sources}
           ${core_dir}/src/AtomicFile.cxx
   INCLUDES ${codecs_dir}/include ${codecs_dir}/src ${core_dir}/include

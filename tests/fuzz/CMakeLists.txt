@@ -13,7 +13,8 @@ get_target_property(study_dir wvc_study SOURCE_DIR)
 get_target_property(vtk_include VTK::CommonCore INTERFACE_INCLUDE_DIRECTORIES)
 
 file(GLOB protocol_sources ${protocol_dir}/src/*.cxx)
-wvc_add_fuzzer(NAME fuzz_protocol_parser LABEL remote CORPUS ${corpus}/fuzz_protocol_parser
+wvc_add_fuzzer(NAME fuzz_protocol_parser LABEL remote RUNS 250000
+  CORPUS ${corpus}/fuzz_protocol_parser
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_protocol_parser.cxx ${protocol_sources}
   INCLUDES ${protocol_dir}/include ${protocol_dir}/src ${core_dir}/include
   MAX_LEN 70000)
@@ -24,19 +25,19 @@ foreach(module CommonCore CommonDataModel CommonExecutionModel CommonMath Common
   list(APPEND vtk_libs $<TARGET_FILE:VTK::${module}>)
 endforeach()
 set(volume_sources VolumeFileReader VolumeFileHeader VolumeChecks VolumeReaderMessages
-  VolumeReaderOutputWindow NiftiHeaderCheck VtiCompressionCheck)
+  VolumeReaderOutputWindow NiftiHeaderCheck VtkXmlFileCheck XmlStartTag XmlTagScanner)
 list(TRANSFORM volume_sources PREPEND ${study_dir}/src/)
 list(TRANSFORM volume_sources APPEND .cxx)
-wvc_add_fuzzer(NAME fuzz_volume_files LABEL unit CORPUS ${corpus}/fuzz_volume_files
+wvc_add_fuzzer(NAME fuzz_volume_files LABEL unit RUNS 3000 CORPUS ${corpus}/fuzz_volume_files
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_volume_files.cxx ${volume_sources}
   INCLUDES ${study_dir}/include ${study_dir}/src ${core_dir}/include ${vtk_include}
   LIBS ${vtk_libs} ${ZLIB_LIBRARIES} MAX_LEN 65536)
 
 set(folder_sources StudyFolder StudyFolderStaging StudyFileChecks StudyVtkFiles
-  StudyCenterlineCsv)
+  StudyCenterlineCsv VtkXmlFileCheck XmlStartTag XmlTagScanner)
 list(TRANSFORM folder_sources PREPEND ${study_dir}/src/)
 list(TRANSFORM folder_sources APPEND .cxx)
-wvc_add_fuzzer(NAME fuzz_study_folder LABEL unit CORPUS ${corpus}/fuzz_study_folder
+wvc_add_fuzzer(NAME fuzz_study_folder LABEL unit RUNS 6000 CORPUS ${corpus}/fuzz_study_folder
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_study_folder.cxx ${folder_sources}
           ${core_dir}/src/AtomicFile.cxx
   INCLUDES ${study_dir}/include ${study_dir}/src ${core_dir}/include ${vtk_include}

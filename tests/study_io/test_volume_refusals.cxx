@@ -248,6 +248,14 @@ TEST(Refusals, MalformedNrrdAndMetaImageHeadersBeforeVtkReadsThem) {
     expectRefused(mha("key.mha", "Object\xa5Type = Image\nNDims = 3\nDimSize = 8 6 5\n"
                                  "ElementType = MET_SHORT\nElementDataFile = LOCAL\n"),
                   "a header field whose name is not letters, digits and underscores");
+    expectRefused(mha("ndims.mha", "ObjectType = Image\nNDims = 9999998807907104 2\n"
+                                   "DimSize = 8 6 5\nElementType = MET_SHORT\n"
+                                   "ElementDataFile = LOCAL\n"),
+                  "has no usable NDims (\"9999998807907104 2\"; 1 to 16 axes)");
+    expectRefused(mha("channels.mha", "ObjectType = Image\nNDims = 3\nDimSize = 8 6 5\n"
+                                      "ElementNumberOfChannels = 123456789012\n"
+                                      "ElementType = MET_SHORT\nElementDataFile = LOCAL\n"),
+                  "has no usable ElementNumberOfChannels (\"123456789012\"; 1 to 16)");
     expectRefused(mha("nodims.mha", "ObjectType = Image\nNDims = 3\nElementType = MET_SHORT\n"
                                     "ElementDataFile = LOCAL\n"),
                   "has no DimSize field in its header");
@@ -301,4 +309,47 @@ TEST(Refusals, CompressedVtiBlockHeadersBeforeVtkReadsThem) {
     shifted.insert(header - 1, "\xff\xff");
     std::ofstream(dir + "/shifted.vti", std::ios::binary) << shifted;
     expectRefused(dir + "/shifted.vti", "has appended data that does not start with \"_\"");
+}
+
+TEST(Refusals, CompressedVtiHeadersSpelledAsVtkStillReadsThem) {
+    // The check must see the file as VTK's XML reader (expat) does: an "offset" attribute makes
+    // an array appended whatever its "format" says (fuzz_volume_files found a 32 GB
+    // allocation that way), attribute values may hold '>' or character references, and the
+    // arrays may sit past a long comment.
+    const std::string dir = wvc::test::scratchDir("vti-spelling");
+    vtkSmartPointer<vtkImageData> ct = patternImage(16, 16, 8, VTK_SHORT, kOrigin, kSpacing);
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputData(ct);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetHeaderTypeToUInt64();
+    writer->SetCompressorTypeToLZ4();
+    writer->SetFileName((dir + "/raw.vti").c_str());
+    ASSERT_EQ(writer->Write(), 1);
+    std::ifstream in(dir + "/raw.vti", std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    const std::size_t header = bytes.find('_', bytes.find("<AppendedData")) + 1;
+    std::string manyBlocks = bytes;
+    manyBlocks[header + 4] = '\x01'; // blocks: 2^32 and more
+    const auto variant = [&](const std::string& file, const std::string& from,
+                             const std::string& to) {
+        std::string b = manyBlocks;
+        const auto at = b.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        b.replace(at, from.size(), to);
+        std::ofstream(dir + file, std::ios::binary) << b;
+        return dir + file;
+    };
+    const std::string refusal = "has a compressed array announcing more blocks than the file";
+    expectRefused(variant("/as-written.vti", "<DataArray", "<DataArray"), refusal);
+    expectRefused(variant("/no-format.vti", "format=\"appended\"", "format=\"appende\""), refusal);
+    expectRefused(variant("/quoted-gt.vti", "<DataArray", "<DataArray Note=\"a>b\""), refusal);
+    expectRefused(variant("/single-quotes.vti", "header_type=\"UInt64\"", "header_type='UInt64'"),
+                  refusal);
+    expectRefused(variant("/char-ref.vti", "header_type=\"UInt64\"", "header_type=\"UInt&#54;4\""),
+                  refusal);
+    expectRefused(variant("/long-comment.vti", "<ImageData",
+                          "<!-- " + std::string(2 << 20, 'x') + " <DataArray> --><ImageData"),
+                  refusal);
+    EXPECT_EQ(wvc::readCtVolume(dir + "/raw.vti").ct->GetNumberOfPoints(), 16 * 16 * 8);
 }
