@@ -5,7 +5,10 @@
 /// web port: the same server, study, codec, frame size and play length. Prints each
 /// round, the medians and the two acceptance figures of issue 16 (each the median over the
 /// rounds of the figure of a round's two runs): browser fps / Qt fps (>= 0.9) and the
-/// difference of the median command-to-frame waits (<= +10 ms).
+/// difference of the median command-to-frame waits (<= +10 ms). With `--cores split` (the
+/// default) the server runs on the first half of the machine's cores and each client on the
+/// rest (taskset): a handheld is a device of its own, so neither client's decoding and
+/// painting is taken from the server's renderer, as it would be with `--cores shared`.
 
 #include "BenchRegistry.h"
 
@@ -32,10 +35,12 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: wvc-bench web --study DIR [--frames N] [--rounds R] [--codec jpeg|png]\n"
-    "                     [--web-node DIR] [--json FILE]\n"
+    "                     [--cores split|shared] [--web-node DIR] [--json FILE]\n"
     "The browser viewer (headless Chromium) and the Qt headless client in turns, R rounds\n"
     "each (default 3), each playing N frames (default 60) from one wvc-server --web-port:\n"
     "frames per second and the median wait from a play command to its first frame shown.\n"
+    "--cores split (default): the server on the first half of the cores, the client on the\n"
+    "rest, as a handheld is a device of its own; shared: all of them for both.\n"
     "--web-node: the folder holding node_modules/puppeteer-core (scripts/web-test-deps.sh).";
 
 /// @brief `wvc-bench web` options.
@@ -44,6 +49,7 @@ struct WebBenchOptions {
     int frames = 60;
     int rounds = 3;
     std::string codec = "jpeg";
+    std::string cores = "split";
     std::string webNode = WVC_WEB_NODE_DEFAULT;
     std::string json;
     bool help = false;
@@ -67,6 +73,7 @@ WebBenchOptions parseOptions(int argc, char** argv) {
     app.add_option("--frames", frames);
     app.add_option("--rounds", rounds);
     app.add_option("--codec", o.codec);
+    app.add_option("--cores", o.cores);
     app.add_option("--web-node", o.webNode);
     app.add_option("--json", o.json);
     cli::Wording w;
@@ -84,9 +91,36 @@ WebBenchOptions parseOptions(int argc, char** argv) {
     if (o.codec != "jpeg" && o.codec != "png")
         throw InputError("--codec needs jpeg or png (what the browser decodes), not '" + o.codec +
                          "'");
+    if (o.cores != "split" && o.cores != "shared")
+        throw InputError("--cores needs split or shared, not '" + o.cores + "'");
     if (o.studyDir.empty())
         throw InputError(kUsage);
     return o;
+}
+
+/// @brief Which cores the server and the clients run on (taskset's lists; empty: all).
+struct CoreSplit {
+    QString server;
+    QString client;
+};
+
+CoreSplit coreSplit(const WebBenchOptions& o) {
+    const long cores = ::sysconf(_SC_NPROCESSORS_ONLN);
+    if (o.cores != "split" || cores < 2)
+        return {};
+    const long half = cores / 2;
+    const auto range = [](long first, long last) {
+        return first == last ? QString::number(first) : QString("%1-%2").arg(first).arg(last);
+    };
+    return {range(0, half - 1), range(half, cores - 1)};
+}
+
+/// `program args` on the cores `cpus` (taskset -c; as it is when `cpus` is empty).
+void startOn(QProcess& p, const QString& cpus, const QString& program, const QStringList& args) {
+    if (cpus.isEmpty())
+        p.start(program, args);
+    else
+        p.start("taskset", QStringList{"-c", cpus, program} + args);
 }
 
 std::string ownFolder() {
@@ -103,10 +137,10 @@ std::string readFile(const std::string& path) {
 /// @brief wvc-server with a web port: both of its lines parsed.
 class WebBenchServer {
 public:
-    WebBenchServer(const WebBenchOptions& o, const std::string& scratch) {
+    WebBenchServer(const WebBenchOptions& o, const std::string& scratch, const QString& cpus) {
         process_.setStandardErrorFile(QString::fromStdString(scratch + "/server-stderr.txt"));
-        process_.start(QString::fromStdString(ownFolder() + "/wvc-server"),
-                       {QString::fromStdString(o.studyDir), "--port", "0", "--web-port", "0"});
+        startOn(process_, cpus, QString::fromStdString(ownFolder() + "/wvc-server"),
+                {QString::fromStdString(o.studyDir), "--port", "0", "--web-port", "0"});
         const QRegularExpressionMatch ready =
             QRegularExpression("^listening on (\\S+):(\\d+) token (\\S+)$").match(nextLine());
         const QString web = nextLine();
@@ -158,20 +192,21 @@ bool increasingByOne(const nlohmann::json& indices) {
     return true;
 }
 
-void runProcess(const QString& program, const QStringList& args, const QProcessEnvironment& env,
-                const std::string& what) {
+void runProcess(const QString& cpus, const QString& program, const QStringList& args,
+                const QProcessEnvironment& env, const std::string& what) {
     QProcess p;
     p.setProcessEnvironment(env);
     p.setProcessChannelMode(QProcess::ForwardedErrorChannel);
     p.setStandardOutputFile(QProcess::nullDevice());
-    p.start(program, args);
+    startOn(p, cpus, program, args);
     if (!p.waitForStarted(10000) || !p.waitForFinished(600000) || p.exitCode() != 0)
         throw IoError(what + " failed (exit " + std::to_string(p.exitCode()) + ")");
 }
 
-ClientRun runQt(const WebBenchOptions& o, const WebBenchServer& s, const std::string& scratch) {
+ClientRun runQt(const WebBenchOptions& o, const WebBenchServer& s, const std::string& scratch,
+                const QString& cpus) {
     const std::string stats = scratch + "/qt-stats.json";
-    runProcess(QString::fromStdString(ownFolder() + "/wvc-client"),
+    runProcess(cpus, QString::fromStdString(ownFolder() + "/wvc-client"),
                {"--headless", QString::fromStdString("127.0.0.1:" + std::to_string(s.port)),
                 "--token", QString::fromStdString(s.token), "--play", QString::number(o.frames),
                 "--codec", QString::fromStdString(o.codec), "--stats",
@@ -189,13 +224,13 @@ ClientRun runQt(const WebBenchOptions& o, const WebBenchServer& s, const std::st
     return run;
 }
 
-ClientRun runBrowser(const WebBenchOptions& o, const WebBenchServer& s,
-                     const std::string& scratch) {
+ClientRun runBrowser(const WebBenchOptions& o, const WebBenchServer& s, const std::string& scratch,
+                     const QString& cpus) {
     const std::string out = scratch + "/browser-stats.json";
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("WVC_WEB_NODE", QString::fromStdString(o.webNode));
     const std::string url = s.url + "&codec=" + o.codec;
-    runProcess("node",
+    runProcess(cpus, "node",
                {WVC_WEB_BENCH_SCRIPT, QString::fromStdString(url), QString::number(o.frames),
                 QString::fromStdString(out)},
                env, "the browser (node WebBenchBrowser.mjs)");
@@ -233,6 +268,7 @@ nlohmann::json summarize(const WebBenchOptions& o, const std::vector<ClientRun>&
     j["frames"] = o.frames;
     j["rounds"] = o.rounds;
     j["codec"] = o.codec;
+    j["cores"] = o.cores;
     j["qt_fps"] = median(qtFps);
     j["browser_fps"] = median(webFps);
     j["qt_median_wait_ms"] = median(qtWait);
@@ -255,17 +291,22 @@ int runWebBench(int argc, char** argv) {
     std::filesystem::create_directories(scratch);
     std::vector<ClientRun> qt, web;
     {
-        WebBenchServer server(o, scratch);
-        std::printf("wvc-server %s, %d frames per run, codec %s\n", server.url.c_str(), o.frames,
-                    o.codec.c_str());
+        const CoreSplit split = coreSplit(o);
+        WebBenchServer server(o, scratch, split.server);
+        std::printf(
+            "wvc-server %s, %d frames per run, codec %s, cores: %s\n", server.url.c_str(), o.frames,
+            o.codec.c_str(),
+            split.server.isEmpty()
+                ? "shared"
+                : ("server " + split.server + ", client " + split.client).toStdString().c_str());
         for (int round = 1; round <= o.rounds; ++round) {
             const bool browserFirst = round % 2 == 0; // in turns: neither always runs first
             for (int turn = 0; turn < 2; ++turn) {
                 if ((turn == 0) == browserFirst) {
-                    web.push_back(runBrowser(o, server, scratch));
+                    web.push_back(runBrowser(o, server, scratch, split.client));
                     printRound(round, "browser", web.back());
                 } else {
-                    qt.push_back(runQt(o, server, scratch));
+                    qt.push_back(runQt(o, server, scratch, split.client));
                     printRound(round, "Qt", qt.back());
                 }
             }

@@ -36,8 +36,9 @@ const char* const kUsage =
     "  --tangled-sigmoid  a redundant sigmoid whose loops pile up in the pelvis\n"
     "  --rectal-tube      a rectal catheter with its balloon in the rectum\n"
     "  --table            the CT table (with air inside) under the patient\n"
-    "Scan artefacts (the phantom of the same seed without them is their noiseless thin-slice\n"
-    "reference: same anatomy, geometry and centerline):\n"
+    "Scan artefacts: with any of them the volume is the noiseless thin-slice phantom of the\n"
+    "seed (--noise 0; without these options every phantom has 18 HU of white noise) plus\n"
+    "exactly the artefacts asked for, with the same anatomy, geometry and centerline:\n"
     "  --noise HU         low-dose noise, spatially correlated, of this standard deviation\n"
     "  --slice-mm T       thick slices: T mm thick (Gaussian slice profile), one every T mm\n"
     "  --quantize HU      8-bit export steps: values rounded to multiples of HU\n"
@@ -88,7 +89,8 @@ void parseArtefacts(Arguments& a, const std::string& noise, const std::string& s
         s.sliceMm = parseNumber(slice, "--slice-mm", 0, 20);
     if (!quantize.empty())
         s.quantizeHu = parseNumber(quantize, "--quantize", 0, 256);
-    if (s.any() && !a.colonModel.empty())
+    s.noiseless = !noise.empty() || !slice.empty() || !quantize.empty();
+    if (s.noiseless && !a.colonModel.empty())
         throw wvc::InputError("--noise, --slice-mm and --quantize are for the synthetic "
                               "phantom, not --colon-model");
 }

@@ -112,10 +112,11 @@ json truthToJson(const PhantomTruth& t, const std::string& ctFile, const std::st
         j["small_bowel_pockets"].push_back({{"center_mm", g.centerMm}, {"radius_mm", g.radiusMm}});
     if (t.hard.any())
         hardCasesToJson(t, j);
-    if (t.artefacts.any())
+    if (t.artefacts.any() || t.artefacts.noiseless)
         j["scan_artefacts"] = {{"noise_hu", t.artefacts.noiseHu},
                                {"slice_mm", t.artefacts.sliceMm},
-                               {"quantize_hu", t.artefacts.quantizeHu}};
+                               {"quantize_hu", t.artefacts.quantizeHu},
+                               {"noiseless_base", t.artefacts.noiseless}};
     return j;
 }
 
@@ -154,7 +155,7 @@ PhantomTruth truthFromJson(const json& j) {
     if (j.contains("scan_artefacts")) {
         const json& a = j.at("scan_artefacts");
         t.artefacts = {a.value("noise_hu", 0.0), a.value("slice_mm", 0.0),
-                       a.value("quantize_hu", 0.0)};
+                       a.value("quantize_hu", 0.0), a.value("noiseless_base", false)};
     }
     if (t.centerlineMm.size() != t.centerlineIjk.size() ||
         t.centerlineMm.size() != t.radiiMm.size())

@@ -224,13 +224,16 @@ Phantom generatePhantom(const PhantomOptions& options, const Progress& progress)
     VolumeFilters::gaussianBlur(ct, g, Vec3(s, s, s));
     progress("phantom: noise", 0.0);
     progress.check();
-    VolumeFilters::addNoise(ct, g.voxelCount(), kNoiseSigmaHu, options.seed * 2654435761u + 97u);
+    if (!options.artefacts.noiseless)
+        VolumeFilters::addNoise(ct, g.voxelCount(), kNoiseSigmaHu,
+                                options.seed * 2654435761u + 97u);
     fillTruth(anatomy, g, phantom.truth);
     phantom.truth.size = phantomSizeName(options.size);
     phantom.truth.seed = options.seed;
     phantom.truth.hard = options.hard;
     fillHardCaseTruth(anatomy, phantom.truth);
     phantom.truth.stomachGasMl = distractors.stomachGasMl();
+    phantom.truth.artefacts = options.artefacts;
     if (options.artefacts.any()) {
         progress("phantom: scan artefacts", 0.0);
         progress.check();

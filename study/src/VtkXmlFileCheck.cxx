@@ -164,9 +164,10 @@ void checkAnnouncedSizes(const std::vector<ScannedXmlTag>& tags, const VtiLayout
             if (!(extent >> e[0] >> e[1] >> e[2] >> e[3] >> e[4] >> e[5]))
                 throw InputError(name + " has no " +
                                  (scanned.name == "Piece" ? "Extent" : "WholeExtent"));
-            const double points = double(std::max(e[1] - e[0] + 1, 0LL)) *
-                                  double(std::max(e[3] - e[2] + 1, 0LL)) *
-                                  double(std::max(e[5] - e[4] + 1, 0LL));
+            const auto side = [&](int axis) { // in double: no overflow on any extent
+                return std::max(double(e[2 * axis + 1]) - double(e[2 * axis]) + 1.0, 0.0);
+            };
+            const double points = side(0) * side(1) * side(2);
             if (points > l.maxValues)
                 throw InputError(name + " has an image extent larger than the file holds");
             maxImagePoints = std::max(maxImagePoints, points);

@@ -77,6 +77,9 @@ private:
         }
         if (ch != '>')
             return true;
+        if (tag_.compare(0, 2, "<!") == 0) // a document type: its entities would change values
+            throw InputError(fileName_ + " has an XML document type declaration, which VTK "
+                                         "files do not have");
         state_ = State::Text;
         const auto nameEnd = tag_.find_first_of(" \t\r\n/>", 1);
         const std::string name = tag_.substr(1, nameEnd - 1);

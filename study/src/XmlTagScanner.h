@@ -19,8 +19,9 @@ struct ScannedXmlTag {
 /// The start tags named in `names` in the file at `path`, in file order, up to and including
 /// the first one named `last` (the scan stops there: what follows is not XML). Comments,
 /// CDATA sections and '>' inside quoted values are skipped as an XML parser skips them.
-/// Throws InputError ("NAME has ...") on a tag longer than 64 KiB or a file that cannot be
-/// read.
+/// Throws InputError ("NAME has ...") on a tag longer than 64 KiB, a document type
+/// declaration (<!DOCTYPE ...>: its entities could give attribute values this scan does not
+/// see), or a file that cannot be read.
 std::vector<ScannedXmlTag> scanXmlStartTags(const std::string& path, const std::string& name,
                                             const std::vector<std::string>& names,
                                             const std::string& last);

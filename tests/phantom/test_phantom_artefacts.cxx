@@ -129,4 +129,48 @@ TEST(PhantomArtefacts, TheTruthFileRecordsThem) {
     EXPECT_EQ(back.artefacts.noiseHu, 30);
     EXPECT_EQ(back.artefacts.quantizeHu, 4);
     EXPECT_EQ(back.artefacts.sliceMm, 0);
+    EXPECT_FALSE(back.artefacts.noiseless);
+    PhantomScanArtefacts clean;
+    clean.noiseless = true; // wvc-phantom --noise 0
+    writePhantom(generatePhantom(small(clean)), dir + "/clean.nii.gz");
+    EXPECT_TRUE(readPhantomTruth(phantomTruthPath(dir + "/clean.nii.gz")).artefacts.noiseless);
+}
+
+TEST(PhantomArtefacts, TheNoiselessReferenceIsThePhantomWithoutItsWhiteNoise) {
+    // The reference of the artefacts (wvc-phantom --noise 0): the same anatomy with none of
+    // the 18 HU white noise every other phantom has, so that an artefact phantom is its
+    // reference plus exactly the artefacts asked for.
+    PhantomScanArtefacts clean;
+    clean.noiseless = true;
+    const Phantom noiseless = generatePhantom(small(clean));
+    expectSameAnatomy(noiseless.truth, reference().truth);
+    const auto* c = voxels(noiseless);
+    const auto* r = voxels(reference());
+    double sum = 0, sumSq = 0;
+    long count = 0;
+    for (vtkIdType v = 0; v < noiseless.ct->GetNumberOfPoints(); ++v) {
+        if (c[v] < -950)
+            continue; // clamping at -1024 HU bends the noise in air
+        const double d = r[v] - c[v];
+        sum += d;
+        sumSq += d * d;
+        ++count;
+    }
+    const double mean = sum / count;
+    EXPECT_NEAR(std::sqrt(sumSq / count - mean * mean), 18.0, 1.5);
+    PhantomScanArtefacts low = clean;
+    low.noiseHu = 60;
+    const Phantom lowDose = generatePhantom(small(low));
+    const auto* n = voxels(lowDose);
+    sum = sumSq = 0;
+    count = 0;
+    for (vtkIdType v = 0; v < noiseless.ct->GetNumberOfPoints(); ++v) {
+        if (c[v] < -800)
+            continue;
+        const double d = n[v] - c[v];
+        sum += d;
+        sumSq += d * d;
+        ++count;
+    }
+    EXPECT_NEAR(std::sqrt(sumSq / count - (sum / count) * (sum / count)), 60.0, 3.0);
 }

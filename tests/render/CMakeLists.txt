@@ -22,8 +22,10 @@ if(TARGET wvc-phantom AND TARGET wvc-prepare)
   set_tests_properties(render_medium_study_setup PROPERTIES FIXTURES_SETUP medium_study
     LABELS "render;app" TIMEOUT 300)
   # `low_dose_study` and `thick_slice_study`: the medium phantom of the same seed with
-  # --noise 60 and with --slice-mm 2.5, whose reference is `medium_study` (wall smoothing).
-  foreach(artefact IN ITEMS "low_dose=--noise 60" "thick_slice=--slice-mm 2.5")
+  # --noise 60 and with --slice-mm 2.5, and their noiseless thin-slice reference
+  # `clean_reference_study` (--noise 0) (wall smoothing).
+  foreach(artefact IN ITEMS "low_dose=--noise 60" "thick_slice=--slice-mm 2.5"
+                            "clean_reference=--noise 0")
     string(REPLACE "=" ";" artefact "${artefact}")
     list(GET artefact 0 name)
     list(GET artefact 1 args)
@@ -57,12 +59,12 @@ wvc_add_test(NAME test_render_picking LABEL render SOURCES test_render_picking.c
   LIBS wvc_render_test_support nlohmann_json::nlohmann_json GTest::gtest_main TIMEOUT 120)
 set_tests_properties(test_render_picking PROPERTIES FIXTURES_REQUIRED medium_study)
 
-# Wall smoothing against the low-dose and thick-slice phantoms (reference: medium_study).
+# Wall smoothing against the low-dose and thick-slice phantoms (reference: clean_reference).
 wvc_add_test(NAME test_wall_smoothing_render LABEL render
   SOURCES test_wall_smoothing_render.cxx WallSmoothingProbe.cxx
   LIBS wvc_render_test_support nlohmann_json::nlohmann_json GTest::gtest_main TIMEOUT 600)
 set_tests_properties(test_wall_smoothing_render PROPERTIES
-  FIXTURES_REQUIRED "medium_study;low_dose_study;thick_slice_study")
+  FIXTURES_REQUIRED "low_dose_study;thick_slice_study;clean_reference_study")
 wvc_add_test(NAME test_wall_smoothing LABEL unit SOURCES test_wall_smoothing.cxx
   LIBS wvc_rendering GTest::gtest_main TIMEOUT 120)
 

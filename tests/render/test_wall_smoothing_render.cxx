@@ -2,7 +2,8 @@
 /// @brief Issue 18's acceptance on the medium phantom (seed 1) prepared by the real programs:
 /// its low-dose version (wvc-phantom --noise 60) and its thick-slice version (--slice-mm 2.5),
 /// rendered over a 12-frame fly-through at 480x480 with the camera poses of the reference
-/// study's centerline, against the reference (the same seed without artefacts, filter off).
+/// study's centerline, against the reference: the noiseless thin-slice phantom of the same seed
+/// (wvc-phantom --noise 0; each artefact phantom is it plus exactly its artefact).
 /// Each preset's frames are compared with the reference's frames rendered with the same preset
 /// (what the artefact changes in what the reader sees): the default wall smoothing must raise
 /// that PSNR by at least 6 dB over the filter off. Polyps of 6 mm and more, seen with the
@@ -50,7 +51,7 @@ struct Polyp {
 };
 
 std::vector<Polyp> largePolyps() {
-    std::ifstream in(testData() / "medium" / "ct.truth.json");
+    std::ifstream in(testData() / "clean_reference" / "ct.truth.json");
     const nlohmann::json truth = nlohmann::json::parse(in);
     std::vector<Polyp> polyps;
     for (const auto& p : truth.at("polyps")) {
@@ -111,10 +112,10 @@ double meanPsnr(const std::vector<ProbeFrame>& a, const std::vector<ProbeFrame>&
 class WallSmoothingRender : public ::testing::TestWithParam<const char*> {
 protected:
     static void SetUpTestSuite() {
-        for (const char* name : {"medium-study", "low_dose-study", "thick_slice-study"})
+        for (const char* name : {"clean_reference-study", "low_dose-study", "thick_slice-study"})
             if (!StudyFolder::exists((testData() / name).string()))
                 return;
-        reference_ = new Study(StudyFolder::read((testData() / "medium-study").string()));
+        reference_ = new Study(StudyFolder::read((testData() / "clean_reference-study").string()));
         polyps_ = largePolyps();
         poses_ = referencePoses(*reference_, polyps_);
         referenceFrames_ = renderAll(*reference_, WallSmoothingPreset::Off, poses_);

@@ -351,5 +351,8 @@ TEST(Refusals, CompressedVtiHeadersSpelledAsVtkStillReadsThem) {
     expectRefused(variant("/long-comment.vti", "<ImageData",
                           "<!-- " + std::string(2 << 20, 'x') + " <DataArray> --><ImageData"),
                   refusal);
+    expectRefused(
+        variant("/entity.vti", "<VTKFile", "<!DOCTYPE VTKFile [ <!ENTITY h \"UInt64\"> ]><VTKFile"),
+        "has an XML document type declaration, which VTK files do not have");
     EXPECT_EQ(wvc::readCtVolume(dir + "/raw.vti").ct->GetNumberOfPoints(), 16 * 16 * 8);
 }

@@ -65,8 +65,10 @@ struct PhantomHardCases {
 
 /// @brief Artefacts of real acquisitions, each off (0) by default. The phantom of a seed with
 /// any of them keeps the same anatomy, geometry (field of view, origin, in-plane grid) and true
-/// centerline as the phantom of that seed without them, which is their noiseless thin-slice
-/// reference. Applied in this order: slices, noise, quantization.
+/// centerline as the phantom of that seed without them. Their reference is the noiseless
+/// thin-slice phantom of that seed (`noiseless` with no artefact: wvc-phantom --noise 0);
+/// wvc-phantom sets `noiseless` with any artefact option, so that a volume is its reference
+/// plus exactly the artefacts asked for. Applied in this order: slices, noise, quantization.
 struct PhantomScanArtefacts {
     /// Low-dose noise: Gaussian noise of this standard deviation (HU), spatially correlated
     /// (white noise smoothed by a Gaussian of 0.6 voxel along each axis, then scaled to exactly
@@ -81,6 +83,9 @@ struct PhantomScanArtefacts {
     double sliceMm = 0;
     /// 8-bit export: values rounded to the nearest multiple of this many HU above -1024.
     double quantizeHu = 0;
+    /// Without the 18 HU white voxel noise every phantom has otherwise (wave 1's), so that
+    /// the volume before these artefacts is noiseless.
+    bool noiseless = false;
     bool any() const { return noiseHu > 0 || sliceMm > 0 || quantizeHu > 0; }
 };
 
