@@ -2,11 +2,10 @@
 # The whole test suite: installs what it needs, builds, checks formatting, runs ctest under
 # Xvfb (labels: unit, render, remote, app, pacs, web). Extra arguments go to ctest (e.g. -L unit).
 # It starts nothing itself: the pacs tests start a real Orthanc on 127.0.0.1 and stop it.
-# Without arguments and with WVC_WITH_ASAN=1 it then runs the ASan+UBSan pass below too,
-# after the regular suite so that nothing else runs beside it, in build-asan (or
-# WVC_BUILD_DIR-asan); it fails if either fails. CI (.ci/run) does not set it yet: the pass
-# would take the whole run to about 40 minutes on two cores, over the 30 it has
-# (docs/BENCHMARKS.md, "sanitizers").
+# Without arguments it then runs the ASan+UBSan pass below too (WVC_WITH_ASAN=0 leaves it
+# out), after the regular suite so that nothing else runs beside it, in build-asan (or
+# WVC_BUILD_DIR-asan); it fails if either fails. CI (.ci/run) runs both: about 9.5 minutes
+# more on two cores (docs/BENCHMARKS.md, "sanitizers").
 #
 #   scripts/test.sh --sanitize address [ctest args]
 #       ASan + UBSan (any undefined behaviour aborts) in a build folder of its own
@@ -99,7 +98,7 @@ fi
 bash scripts/build.sh
 status=0
 (cd "${WVC_BUILD_DIR:-build}" && "${xvfb[@]}" ctest --output-on-failure -j 2 "$@") || status=$?
-if [ $# -eq 0 ] && [ "${WVC_WITH_ASAN:-0}" = 1 ]; then
+if [ $# -eq 0 ] && [ "${WVC_WITH_ASAN:-1}" = 1 ]; then
   sanitizer_pass address "${WVC_BUILD_DIR:-build}-asan" || status=$?
 fi
 exit $status
