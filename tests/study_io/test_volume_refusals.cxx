@@ -46,6 +46,21 @@ void writeVti(vtkImageData* image, const std::string& path) {
     ASSERT_EQ(writer->Write(), 1);
 }
 
+/// Writes `ct` as VTK writes a study file (appended raw data, LZ4, 64-bit block headers) and
+/// returns the file's bytes.
+std::string writeRawLz4Vti(vtkImageData* ct, const std::string& path) {
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputData(ct);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetHeaderTypeToUInt64();
+    writer->SetCompressorTypeToLZ4();
+    writer->SetFileName(path.c_str());
+    EXPECT_EQ(writer->Write(), 1) << path;
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
 void truncateFile(const std::string& path, double keep) {
     std::ifstream in(path, std::ios::binary);
     std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
@@ -281,16 +296,9 @@ TEST(Refusals, CompressedVtiBlockHeadersBeforeVtkReadsThem) {
     writer->SetDataModeToBinary(); // inline base64
     writer->SetFileName((dir + "/inline.vti").c_str());
     ASSERT_EQ(writer->Write(), 1);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    writer->SetHeaderTypeToUInt64();
-    writer->SetCompressorTypeToLZ4();
-    writer->SetFileName((dir + "/raw.vti").c_str());
-    ASSERT_EQ(writer->Write(), 1);
+    const std::string bytes = writeRawLz4Vti(ct, dir + "/raw.vti");
     for (const char* name : {"/inline.vti", "/raw.vti"})
         EXPECT_EQ(wvc::readCtVolume(dir + name).ct->GetNumberOfPoints(), 32 * 32 * 8) << name;
-    std::ifstream in(dir + "/raw.vti", std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), {});
     const std::size_t header = bytes.find('_', bytes.find("<AppendedData")) + 1;
     const auto patch = [&](const std::string& file, std::size_t word, std::uint64_t value) {
         std::string b = bytes;
@@ -318,16 +326,7 @@ TEST(Refusals, CompressedVtiHeadersSpelledAsVtkStillReadsThem) {
     // arrays may sit past a long comment.
     const std::string dir = wvc::test::scratchDir("vti-spelling");
     vtkSmartPointer<vtkImageData> ct = patternImage(16, 16, 8, VTK_SHORT, kOrigin, kSpacing);
-    vtkNew<vtkXMLImageDataWriter> writer;
-    writer->SetInputData(ct);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    writer->SetHeaderTypeToUInt64();
-    writer->SetCompressorTypeToLZ4();
-    writer->SetFileName((dir + "/raw.vti").c_str());
-    ASSERT_EQ(writer->Write(), 1);
-    std::ifstream in(dir + "/raw.vti", std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    const std::string bytes = writeRawLz4Vti(ct, dir + "/raw.vti");
     const std::size_t header = bytes.find('_', bytes.find("<AppendedData")) + 1;
     std::string manyBlocks = bytes;
     manyBlocks[header + 4] = '\x01'; // blocks: 2^32 and more
