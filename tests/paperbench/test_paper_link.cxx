@@ -70,9 +70,11 @@ TEST(PaperLink, RelayDeliversIntactInOrderAndPaced) {
     QElapsedTimer clock;
     clock.start();
     while (received.size() < sent.size() && clock.elapsed() < 20000) {
+        // processEvents may already have read the last bytes into the client's buffer, and
+        // waitForReadyRead waits for more: read what is there whatever it returns.
         QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
-        if (client.waitForReadyRead(5))
-            received.append(client.readAll());
+        client.waitForReadyRead(5);
+        received.append(client.readAll());
     }
     ASSERT_EQ(received.size(), sent.size());
     EXPECT_TRUE(received == sent) << "bytes changed or reordered";
@@ -91,8 +93,8 @@ double echoRoundTripMs(QTcpSocket& client, int bytes) {
     int received = 0;
     while (received < bytes && clock.elapsed() < 10000) {
         QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
-        if (client.waitForReadyRead(1))
-            received += static_cast<int>(client.readAll().size());
+        client.waitForReadyRead(1); // as above: the bytes may be in the buffer already
+        received += static_cast<int>(client.readAll().size());
     }
     return received == bytes ? clock.nsecsElapsed() / 1e6 : 1e9;
 }
