@@ -55,23 +55,13 @@ struct WebBenchOptions {
     bool help = false;
 };
 
-int count(const std::string& option, const std::string& text, int lo, int hi) {
-    char* end = nullptr;
-    const long v = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || v < lo || v > hi)
-        throw InputError(option + " needs a number from " + std::to_string(lo) + " to " +
-                         std::to_string(hi) + ", not '" + text + "'");
-    return static_cast<int>(v);
-}
-
 WebBenchOptions parseOptions(int argc, char** argv) {
     WebBenchOptions o;
-    std::string frames, rounds;
     CLI::App app("wvc-bench web");
     cli::configure(app);
     app.add_option("--study", o.studyDir);
-    app.add_option("--frames", frames);
-    app.add_option("--rounds", rounds);
+    app.add_option("--frames", o.frames)->check(CLI::Range(5, 10000));
+    app.add_option("--rounds", o.rounds)->check(CLI::Range(1, 50));
     app.add_option("--codec", o.codec);
     app.add_option("--cores", o.cores);
     app.add_option("--web-node", o.webNode);
@@ -84,10 +74,6 @@ WebBenchOptions parseOptions(int argc, char** argv) {
         o.help = true;
         return o;
     }
-    if (app.count("--frames"))
-        o.frames = count("--frames", frames, 5, 10000);
-    if (app.count("--rounds"))
-        o.rounds = count("--rounds", rounds, 1, 50);
     if (o.codec != "jpeg" && o.codec != "png")
         throw InputError("--codec needs jpeg or png (what the browser decodes), not '" + o.codec +
                          "'");

@@ -156,10 +156,6 @@ double MissedRegionFinder::depthToEdge(const MissedRegion& region, const std::ve
     return deepest;
 }
 
-bool MissedRegionFinder::clearLine(const glm::dvec3& from, const glm::dvec3& to) const {
-    return elements_.clearLine(from, to);
-}
-
 int MissedRegionFinder::viewpoint(const glm::dvec3& targetMm) const {
     std::vector<int> order;
     for (int i = 0; i < static_cast<int>(cameras_.size()); ++i)
@@ -174,7 +170,7 @@ int MissedRegionFinder::viewpoint(const glm::dvec3& targetMm) const {
     };
     std::partial_sort(order.begin(), order.begin() + candidates, order.end(), nearer);
     for (int c = 0; c < candidates; ++c)
-        if (clearLine(cameras_[static_cast<std::size_t>(order[c])], targetMm))
+        if (elements_.clearLine(cameras_[static_cast<std::size_t>(order[c])], targetMm))
             return order[c];
     return order.front();
 }

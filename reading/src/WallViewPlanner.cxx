@@ -43,10 +43,6 @@ WallViewPlanner::WallViewPlanner(const SurfaceElements& elements, std::vector<gl
     rayAngleRad_ = radians(viewAngleDeg) / std::max(1, rules.samplesAcross);
 }
 
-bool WallViewPlanner::clearLine(const glm::dvec3& from, const glm::dvec3& to) const {
-    return elements_.clearLine(from, to);
-}
-
 double WallViewPlanner::weightFrom(int element, const glm::dvec3& eye,
                                    glm::dvec3& direction) const {
     const glm::dvec3 p = elements_.positionMm(element);
@@ -57,7 +53,7 @@ double WallViewPlanner::weightFrom(int element, const glm::dvec3& eye,
     direction = v / d;
     const glm::vec3 n = elements_.normal(element);
     const double facing = n == glm::vec3(0.0f) ? 1.0 : -glm::dot(glm::dvec3(n), direction);
-    if (facing < minCos_ || !clearLine(eye, p))
+    if (facing < minCos_ || !elements_.clearLine(eye, p))
         return 0.0;
     const double area = elements_.areaMm2(element);
     const double between = (d * rayAngleRad_) * (d * rayAngleRad_);

@@ -38,13 +38,17 @@ void setDeadPeerDetection(qintptr descriptor, int deadPeerMs) {
     ::setsockopt(fd, IPPROTO_TCP, TCP_USER_TIMEOUT, &userTimeout, sizeof userTimeout);
 }
 
+void applySocketLimits(QTcpSocket& socket, const ServerLimits& limits) {
+    setDeadPeerDetection(socket.socketDescriptor(), limits.tcpDeadPeerMs);
+    if (limits.socketSendBufferBytes > 0)
+        socket.setSocketOption(QAbstractSocket::SendBufferSizeSocketOption,
+                               limits.socketSendBufferBytes);
+}
+
 TcpChannelSocket::TcpChannelSocket(QTcpSocket* socket, const ServerLimits& limits)
     : socket_(socket) {
     socket_->setReadBufferSize(1 << 20);
-    setDeadPeerDetection(socket_->socketDescriptor(), limits.tcpDeadPeerMs);
-    if (limits.socketSendBufferBytes > 0)
-        socket_->setSocketOption(QAbstractSocket::SendBufferSizeSocketOption,
-                                 limits.socketSendBufferBytes);
+    applySocketLimits(*socket_, limits);
 }
 
 TcpChannelSocket::~TcpChannelSocket() {

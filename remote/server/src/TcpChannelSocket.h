@@ -51,5 +51,7 @@ std::string peerAddressOf(const QTcpSocket& socket);
 /// Sets keep-alive probing and TCP_USER_TIMEOUT on an accepted socket so that the kernel
 /// notices a peer that is gone without a word within about `deadPeerMs` (0: no change).
 void setDeadPeerDetection(qintptr descriptor, int deadPeerMs);
+/// Dead-peer detection and the send buffer of `limits` on an accepted socket.
+void applySocketLimits(QTcpSocket& socket, const ServerLimits& limits);
 
 } // namespace wvc

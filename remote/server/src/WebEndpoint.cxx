@@ -69,10 +69,7 @@ void WebEndpoint::acceptPending() {
             HttpExchange::answerAndClose(socket, WebFiles::error(503, "Service Unavailable", why));
             continue;
         }
-        setDeadPeerDetection(socket->socketDescriptor(), limits_.tcpDeadPeerMs);
-        if (limits_.socketSendBufferBytes > 0)
-            socket->setSocketOption(QAbstractSocket::SendBufferSizeSocketOption,
-                                    limits_.socketSendBufferBytes);
+        applySocketLimits(*socket, limits_);
         new HttpExchange(
             socket, std::move(*ticket), limits_.handshakeTimeoutMs,
             [this](QTcpSocket* s, ConnectionAdmission::Ticket t) { upgrade(s, std::move(t)); },

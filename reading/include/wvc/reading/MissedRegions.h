@@ -67,7 +67,6 @@ private:
     /// space (one value per element, left as found).
     double depthToEdge(const MissedRegion& region, const std::vector<int>& inPatch, int patchId,
                        std::vector<float>& distance) const;
-    bool clearLine(const glm::dvec3& from, const glm::dvec3& to) const;
 
     const SurfaceElements& elements_;
     std::vector<glm::dvec3> cameras_;

@@ -59,9 +59,6 @@ public:
     /// weight inside in `insideMm2`, those elements appended to `inside` when not null.
     glm::dvec3 bestAim(const std::vector<ElementInView>& seen, double& insideMm2,
                        std::vector<int>* inside) const;
-    /// Whether the straight line from `from` to a wall point `to` runs through the lumen
-    /// (the last voxel and a half before the wall excepted).
-    bool clearLine(const glm::dvec3& from, const glm::dvec3& to) const;
 
     int stopCount() const { return static_cast<int>(stopIndex_.size()); }
     /// The camera index of the `n`-th stop.
