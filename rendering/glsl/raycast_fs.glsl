@@ -8,7 +8,9 @@
 // (central-difference gradient, headlight Phong) and composites front to back until the
 // opacity reaches 0.99. Samples always lie on the same grid t = tEnter + k * step, so an
 // image with skipping equals the one without wherever the skipped samples are transparent.
-// The depth of the first opaque hit goes to gl_FragDepth (paper Eq. 3, via the projection).
+// The depth where the accumulated opacity reaches 0.5 goes to gl_FragDepth (paper Eq. 3, via
+// the projection), placed within the step where it does, so that the surface a pick, an
+// overlay or a measurement sees does not move with the ray step.
 
 in vec2 ndcXY;
 
@@ -218,10 +220,16 @@ void compositeRun(inout vec4 acc, inout float hitT, vec3 rayDir)
       continue;
     float a = 1.0 - pow(1.0 - min(c.a, 0.9999), u_step / u_opacityUnit);
     vec3 rgb = shade(p, c.rgb, rayDir);
+    float before = acc.a;
     acc.rgb += (1.0 - acc.a) * a * rgb;
     acc.a += (1.0 - acc.a) * a;
     if (hitT < 0.0 && acc.a >= 0.5)
-      hitT = t;
+    {
+      // The sample stands for the step before it (a run's first sample lies one step past
+      // the wall's first visible HU): where in that step its opacity brings acc to 0.5.
+      float need = (0.5 - before) / (1.0 - before);
+      hitT = t - u_step + u_step * clamp(log(1.0 - need) / log(1.0 - a), 0.0, 1.0);
+    }
     if (acc.a >= 0.99)
       return;
   }

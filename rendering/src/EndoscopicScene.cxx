@@ -158,6 +158,13 @@ void EndoscopicScene::setWallSmoothing(WallSmoothingPreset preset) {
     smoothing_ = preset;
     vtkSmartPointer<vtkImageData> ct = smoothedCt(displayCt_, distance_, preset);
     mapper_->SetInputData(ct);
+    // The filtered wall's edge is wider: a step as much longer keeps the samples per edge.
+    const double* s = ct->GetSpacing();
+    const double scale = wallSmoothingKernel(preset).stepScale({s[0], s[1], s[2]});
+    if (wvcMapper_)
+        wvcMapper_->SetStepFraction(kStepFraction * scale);
+    else if (auto* stock = vtkGPUVolumeRayCastMapper::SafeDownCast(mapper_))
+        stock->SetSampleDistance(kStepFraction * scale * std::min({s[0], s[1], s[2]}));
 }
 
 vtkImageData* EndoscopicScene::renderedCt() const {

@@ -172,6 +172,17 @@ double WallSmoothingKernel::sigmaAlong(double spacingMm, bool alongZ) const {
     return spacingMm > 0.0 ? std::min(sigmaVoxels, cap / spacingMm) : sigmaVoxels;
 }
 
+double WallSmoothingKernel::stepScale(const std::array<double, 3>& spacingMm) const {
+    if (passes <= 0)
+        return 1.0;
+    int finest = 0;
+    for (int a = 1; a < 3; ++a)
+        if (spacingMm[size_t(a)] < spacingMm[size_t(finest)])
+            finest = a;
+    const double sigma = sigmaAlong(spacingMm[size_t(finest)], finest == 2);
+    return std::sqrt(1.0 + passes * sigma * sigma);
+}
+
 void WallSmoothing::apply(std::int16_t* hu, const std::array<int, 3>& dims,
                           const std::array<double, 3>& spacingMm, WallSmoothingPreset preset,
                           const std::uint8_t* distance) {

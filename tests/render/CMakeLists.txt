@@ -65,6 +65,9 @@ wvc_add_test(NAME test_wall_smoothing_render LABEL render
   LIBS wvc_render_test_support nlohmann_json::nlohmann_json GTest::gtest_main TIMEOUT 600)
 set_tests_properties(test_wall_smoothing_render PROPERTIES
   FIXTURES_REQUIRED "low_dose_study;thick_slice_study;clean_reference_study")
+wvc_add_test(NAME test_render_depth LABEL render
+  SOURCES test_render_depth.cxx WallSmoothingProbe.cxx
+  LIBS wvc_render_test_support GTest::gtest_main TIMEOUT 120)
 wvc_add_test(NAME test_wall_smoothing LABEL unit SOURCES test_wall_smoothing.cxx
   LIBS wvc_rendering GTest::gtest_main TIMEOUT 120)
 

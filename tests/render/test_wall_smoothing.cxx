@@ -107,9 +107,11 @@ TEST(WallSmoothing, LumenVoxelsFarFromTheWallEndTransparent) {
         for (int j = 0; j < kDims[1]; ++j)
             v[at(19, j, k)] = -200; // the partial-volume layer next to the wall
     WallSmoothing::apply(v.data(), kDims, kSpacing, WallSmoothingPreset::Standard, distance.data());
-    for (size_t n = 0; n < v.size(); ++n)
-        if (distance[n] >= WallSmoothing::kClampedDistance)
+    for (size_t n = 0; n < v.size(); ++n) {
+        if (distance[n] >= WallSmoothing::kClampedDistance) {
             ASSERT_LE(v[n], WallSmoothing::kLumenCeilingHu) << "voxel " << n;
+        }
+    }
     EXPECT_GT(v[at(19, 10, 10)], -600); // next to the wall nothing is clamped
 }
 
@@ -138,6 +140,23 @@ TEST(WallSmoothing, SigmaFollowsTheGridUpToACapInMillimetres) {
     EXPECT_DOUBLE_EQ(k.sigmaAlong(2.0, true), k.sigmaVoxels);       // 2 mm slices too
     EXPECT_DOUBLE_EQ(k.sigmaAlong(2.8, false), k.maxSigmaMm / 2.8); // coarse: capped
     EXPECT_DOUBLE_EQ(k.sigmaAlong(5.0, true), k.maxSigmaZMm / 5.0);
+}
+
+TEST(WallSmoothing, RayStepGrowsAsMuchAsTheFilteredEdgeWidens) {
+    // The edge of a wall whose own point spread is about one voxel, filtered with sigma voxels,
+    // is sqrt(1 + sigma^2) voxels wide; the step grows by as much, taken along the finest axis.
+    EXPECT_DOUBLE_EQ(wallSmoothingKernel(WallSmoothingPreset::Off).stepScale({0.7, 0.7, 1.0}), 1.0);
+    const WallSmoothingKernel k = wallSmoothingKernel(WallSmoothingPreset::Standard);
+    const double fine = k.sigmaAlong(0.7, false);
+    EXPECT_DOUBLE_EQ(k.stepScale({0.7, 0.7, 1.0}), std::sqrt(1.0 + fine * fine));
+    const double coarse = k.sigmaAlong(2.8, false); // capped in mm: fewer voxels
+    EXPECT_DOUBLE_EQ(k.stepScale({2.8, 2.8, 5.0}), std::sqrt(1.0 + coarse * coarse));
+    const double zFinest = k.sigmaAlong(0.5, true); // thin slices, coarse pixels: along z
+    EXPECT_DOUBLE_EQ(k.stepScale({0.9, 0.9, 0.5}), std::sqrt(1.0 + zFinest * zFinest));
+    EXPECT_LT(wallSmoothingKernel(WallSmoothingPreset::Low).stepScale({0.7, 0.7, 1.0}),
+              k.stepScale({0.7, 0.7, 1.0}));
+    EXPECT_GT(wallSmoothingKernel(WallSmoothingPreset::High).stepScale({0.7, 0.7, 1.0}),
+              k.stepScale({0.7, 0.7, 1.0}));
 }
 
 TEST(WallSmoothing, NamesRoundTrip) {

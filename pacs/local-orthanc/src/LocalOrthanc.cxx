@@ -86,12 +86,25 @@ LocalOrthanc::LocalOrthanc(LocalOrthancOptions options) : options_(std::move(opt
         throw Error(Error::Kind::Internal,
                     "Orthanc is not installed (Debian package orthanc; scripts/install-deps.sh)");
     folder_ = makeFolder(options_.parentFolder);
-    dicomPort_ = freePort();
-    httpPort_ = freePort();
     if (options_.wvcMovePort == 0)
         options_.wvcMovePort = freePort();
-    writeConfiguration();
-    start();
+    // A free port can be taken by another process between freePort() and Orthanc's bind (tests
+    // run in parallel): then Orthanc exits saying so, and it starts again on other ports.
+    constexpr int kAttempts = 3;
+    for (int attempt = 1;; ++attempt) {
+        dicomPort_ = freePort();
+        httpPort_ = freePort();
+        writeConfiguration();
+        try {
+            start();
+            return;
+        } catch (const Error&) {
+            if (attempt == kAttempts || logTail().find("already in use") == std::string::npos)
+                throw;
+            std::error_code ec;
+            fs::remove(folder_ + "/orthanc.log", ec); // the next attempt's log alone
+        }
+    }
 }
 
 LocalOrthanc::~LocalOrthanc() {

@@ -42,6 +42,12 @@ struct WallSmoothingKernel {
     int passes = 0;         ///< 0: Off
     /// The sigma along an axis of `spacingMm` (x and y: `alongZ` false), in voxels.
     double sigmaAlong(double spacingMm, bool alongZ) const;
+    /// How much longer the mapper's ray step is on the filtered copy (1 when Off): the
+    /// filtered wall's edge is wider than the CT's own by sqrt(1 + sigma^2) (sigma in voxels,
+    /// the CT's point spread about one voxel), along the smallest voxel edge (`spacingMm`: x,
+    /// y, z), which sets the step. A ray then takes as many samples across the filtered edge as
+    /// across the raw one, so a frame costs what it costs on the raw CT.
+    double stepScale(const std::array<double, 3>& spacingMm) const;
 };
 WallSmoothingKernel wallSmoothingKernel(WallSmoothingPreset preset);
 
