@@ -153,8 +153,10 @@ TEST_P(WallSmoothingRender, DefaultPresetRaisesPsnrAndKeepsPolyps) {
     const double psnrStandard = meanPsnr(standard, referenceStandardFrames_);
     std::cout << GetParam() << ": mean PSNR against the reference over " << kFrames
               << " frames: filter off " << psnrOff << " dB, standard " << psnrStandard
-              << " dB (gain " << psnrStandard - psnrOff << " dB; standard against the reference "
-              << "with the filter off: " << meanPsnr(standard, referenceFrames_) << " dB)\n";
+              << " dB (gain " << psnrStandard - psnrOff << " dB; against the reference rendered "
+              << "off: standard " << meanPsnr(standard, referenceFrames_)
+              << " dB; against the reference rendered standard: filter off "
+              << meanPsnr(off, referenceStandardFrames_) << " dB)\n";
     EXPECT_GE(psnrStandard - psnrOff, kMinPsnrGainDb);
     if (const char* dump = std::getenv("WVC_WALL_SMOOTHING_DUMP")) // PNGs to look at
         for (size_t f = 0; f < poses_.size(); ++f) {
