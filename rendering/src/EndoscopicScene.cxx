@@ -37,13 +37,12 @@ std::vector<CenterlinePoint> checkedPath(const Study& study) {
     return study.path;
 }
 
-vtkSmartPointer<vtkVolumeMapper> makeStockMapper(vtkImageData* ct) {
+/// VTK's stock GPU mapper with a fixed sample distance (setWallSmoothing sets its input and
+/// that distance).
+vtkSmartPointer<vtkVolumeMapper> makeStockMapper() {
     auto mapper = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
-    mapper->SetInputData(ct);
     mapper->AutoAdjustSampleDistancesOff();
     mapper->LockSampleDistanceToInputSpacingOff();
-    const double* s = ct->GetSpacing();
-    mapper->SetSampleDistance(kStepFraction * std::min({s[0], s[1], s[2]}));
     mapper->UseJitteringOff();
     return mapper;
 }
@@ -102,10 +101,9 @@ EndoscopicScene::EndoscopicScene(const Study& study, MapperKind kind, WallSmooth
     if (kind == MapperKind::Wvc) {
         wvcMapper_ = vtkSmartPointer<DistanceFieldRayCastMapper>::New();
         wvcMapper_->SetDistanceField(study.distance);
-        wvcMapper_->SetStepFraction(kStepFraction);
         mapper_ = wvcMapper_;
     } else {
-        mapper_ = makeStockMapper(displayCt_);
+        mapper_ = makeStockMapper();
     }
     setWallSmoothing(smoothing);
     volume_ = vtkSmartPointer<vtkVolume>::New();
@@ -158,9 +156,11 @@ void EndoscopicScene::setWallSmoothing(WallSmoothingPreset preset) {
     smoothing_ = preset;
     vtkSmartPointer<vtkImageData> ct = smoothedCt(displayCt_, distance_, preset);
     mapper_->SetInputData(ct);
-    // The filtered wall's edge is wider: a step as much longer keeps the samples per edge.
+    // The filtered wall's edge is wider: a step as much longer keeps the samples per edge
+    // (none where smoothedCt left the CT as it is).
     const double* s = ct->GetSpacing();
-    const double scale = wallSmoothingKernel(preset).stepScale({s[0], s[1], s[2]});
+    const WallSmoothingPreset rendered = ct == displayCt_ ? WallSmoothingPreset::Off : preset;
+    const double scale = wallSmoothingKernel(rendered).stepScale({s[0], s[1], s[2]});
     if (wvcMapper_)
         wvcMapper_->SetStepFraction(kStepFraction * scale);
     else if (auto* stock = vtkGPUVolumeRayCastMapper::SafeDownCast(mapper_))
