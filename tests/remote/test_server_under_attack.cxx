@@ -86,19 +86,22 @@ protected:
         good_.reset();
         EXPECT_TRUE(server_->running()) << server_->log();
     }
+    /// Two rounds of 2.5 s windows (see runAfterBurst).
     UnderAttack run(const std::function<void(const std::atomic<bool>&)>& attack) {
-        return measureUnderAttack(*good_, server_->pid(), attack, 1.5, 0.75);
+        return measureUnderAttack(*good_, server_->pid(), attack, 2.5, 0.75);
     }
     /// For attackers that ask for frames and then never read them. They first get their
     /// fair share of the renderer, as any new viewer would, until their unsent frames reach
     /// the send queue's limit (3 frames, plus what the kernel buffers take); what is measured
     /// is what holds after that. The settling time is that burst at this machine's render
     /// speed: `frames` full frames in all, with the good clients' frames in between.
+    /// Two rounds of 3 s windows: a stall of the machine itself (a shared CI host) then
+    /// weighs on a sixth of what is measured with the attack, not on all of it.
     UnderAttack runAfterBurst(const std::function<void(const std::atomic<bool>&)>& attack,
                               int frames) {
         const double settle = 1.5 * (frames * fullFrameS_ + frames * halfFrameS_) + 0.5;
         ::testing::Test::RecordProperty("settle_s", std::to_string(settle));
-        return measureUnderAttack(*good_, server_->pid(), attack, 1.5, settle, 1);
+        return measureUnderAttack(*good_, server_->pid(), attack, 3.0, settle, 2);
     }
     /// Render + compose + encode time of one frame as the server reports it.
     static double frameSeconds(FrameSizeMode size, std::uint8_t codec) {
