@@ -2,8 +2,8 @@
 # clang++ command over its sources (-fsanitize=fuzzer,address,undefined), linked against the
 # system libraries it needs. Each registers two ctests: NAME (RUNS inputs, a few seconds of
 # fuzzing from its checked-in seed corpus into an emptied scratch corpus, with a fixed seed
-# and a fixed count, not a time, so that a run repeats exactly on any machine under any load:
-# exploring is scripts/fuzz.sh's job) and, when tests/fuzz/regressions/NAME holds
+# and a fixed count, not a time, and without ASLR, so that a run repeats exactly on any
+# machine under any load: exploring is scripts/fuzz.sh's job) and, when tests/fuzz/regressions/NAME holds
 # inputs, NAME_regressions (each input once: every crash a fuzzer found stays fixed).
 # build/fuzzers.txt lists them for scripts/fuzz.sh. Not built in sanitizer builds (they are
 # instrumented already) or where clang++ cannot link libFuzzer.
@@ -58,8 +58,12 @@ function(wvc_add_fuzzer)
   list(JOIN options " " option_text)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/${F_NAME}-work)
   set(lsan "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitizers/lsan.supp")
+  # Without address-space randomisation where the kernel allows it (setarch -R): libFuzzer's
+  # comparison tracing feeds pointer values into its mutations, so with ASLR the same seed
+  # and count explored other inputs on each run (3 runs here: 3 coverages, one found a leak).
+  set(norandom "if setarch -R true 2>/dev/null; then norandom='setarch -R'; else norandom=; fi")
   add_test(NAME ${F_NAME}
-    COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && exec env ${lsan} '${out}' -seed=1 -runs=${F_RUNS} -print_final_stats=1 ${option_text} '${work}' '${F_CORPUS}'")
+    COMMAND sh -c "${norandom}; rm -rf '${work}' && mkdir -p '${work}' && exec $norandom env ${lsan} '${out}' -seed=1 -runs=${F_RUNS} -print_final_stats=1 ${option_text} '${work}' '${F_CORPUS}'")
   set_tests_properties(${F_NAME} PROPERTIES LABELS "${F_LABEL};fuzz" TIMEOUT 180)
   set(regressions ${CMAKE_SOURCE_DIR}/tests/fuzz/regressions/${F_NAME})
   file(GLOB found ${regressions}/*)

@@ -14,6 +14,16 @@ namespace {
 
 using nlohmann::json;
 
+/// True for a whole number of at most nine digits (ids, indices, counts, with room for one
+/// more): anything beyond would not fit an int, or overflow the next id.
+bool isInt(const json& v) {
+    constexpr long long kLargest = 999'999'999;
+    if (v.is_number_unsigned())
+        return v.get<unsigned long long>() <= static_cast<unsigned long long>(kLargest);
+    return v.is_number_integer() && v.get<long long>() >= -kLargest &&
+           v.get<long long>() <= kLargest;
+}
+
 json cameraToJson(const FindingCamera& c) {
     const NavigationState& s = c.state;
     return {{"camera_index", s.cameraIndex},
@@ -59,7 +69,7 @@ public:
         return j_[key].get<double>();
     }
     int integer(const char* key) const {
-        if (!j_.contains(key) || !j_[key].is_number_integer())
+        if (!j_.contains(key) || !isInt(j_[key]))
             fail(std::string(": \"") + key + "\" must be a whole number");
         return j_[key].get<int>();
     }
@@ -198,7 +208,7 @@ FindingsDocument FindingsFile::parse(const std::string& text, const std::string&
     }
     int next = 1;
     if (j.contains("next_id")) {
-        if (!j["next_id"].is_number_integer())
+        if (!isInt(j["next_id"]))
             throw InputError(name + ": \"next_id\" must be a whole number");
         next = j["next_id"].get<int>();
     }

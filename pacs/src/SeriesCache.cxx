@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -82,7 +83,9 @@ bool SeriesCache::contains(const std::string& seriesUid) const {
         if (j.at("seriesInstanceUid").get<std::string>() != seriesUid)
             return false;
         const auto& files = j.at("files");
-        if (!files.is_array() || int(files.size()) != j.at("images").get<int>() || files.empty())
+        const auto& images = j.at("images");
+        if (!files.is_array() || files.empty() || !images.is_number_integer() ||
+            images.get<std::int64_t>() != std::int64_t(files.size()))
             return false;
         std::error_code ec;
         for (const auto& f : files)

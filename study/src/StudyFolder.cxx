@@ -16,10 +16,13 @@
 #include <vtkPointData.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <sys/stat.h>
+#include <type_traits>
 #include <unistd.h>
 
 namespace wvc {
@@ -138,23 +141,41 @@ json readJson(const std::string& path) {
     return j;
 }
 
+/// `v` as a T, or false: for an integral T only a whole number within T's range (a float
+/// beyond it would not convert: undefined behaviour, fuzz_study_folder found it).
+template <class T> bool asNumber(const json& v, T& out) {
+    if constexpr (std::is_integral_v<T>) {
+        if (v.is_number_unsigned()) {
+            if (v.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<T>::max()))
+                return false;
+        } else if (!v.is_number_integer() ||
+                   v.get<std::int64_t>() < std::int64_t(std::numeric_limits<T>::min()) ||
+                   v.get<std::int64_t>() > std::int64_t(std::numeric_limits<T>::max()))
+            return false;
+    } else if (!v.is_number())
+        return false;
+    out = v.get<T>();
+    return true;
+}
+
 template <class T, std::size_t N> std::array<T, N> numbers(const json& j, const char* key) {
     if (!j.contains(key) || !j[key].is_array() || j[key].size() != N)
         throw InputError(std::string("study.json: \"") + key + "\" must be an array of " +
                          std::to_string(N) + " numbers");
     std::array<T, N> out{};
-    for (std::size_t n = 0; n < N; ++n) {
-        if (!j[key][n].is_number())
-            throw InputError(std::string("study.json: \"") + key + "\" must hold numbers");
-        out[n] = j[key][n].get<T>();
-    }
+    for (std::size_t n = 0; n < N; ++n)
+        if (!asNumber(j[key][n], out[n]))
+            throw InputError(std::string("study.json: \"") + key + "\" must hold " +
+                             (std::is_integral_v<T> ? "whole numbers in range" : "numbers"));
     return out;
 }
 
 template <class T> T number(const json& j, const char* key) {
-    if (!j.contains(key) || !j[key].is_number())
-        throw InputError(std::string("study.json: \"") + key + "\" is missing or not a number");
-    return j[key].get<T>();
+    T out{};
+    if (!j.contains(key) || !asNumber(j[key], out))
+        throw InputError(std::string("study.json: \"") + key + "\" is missing or not a " +
+                         (std::is_integral_v<T> ? "whole number in range" : "number"));
+    return out;
 }
 
 /// The optional "regions" and "bridges" of study.json (studies before them have neither).

@@ -21,6 +21,7 @@
 #include <cstring>
 #include <mutex>
 #include <sys/stat.h>
+#include <type_traits>
 
 namespace wvc {
 
@@ -135,6 +136,8 @@ template <class Reader, class Data> vtkSmartPointer<Data> readChecked(const std:
     StudyMessageCapture capture;
     auto reader = vtkSmartPointer<Reader>::New();
     reader->SetFileName(path.c_str());
+    if constexpr (std::is_base_of_v<vtkXMLStructuredDataReader, Reader>)
+        reader->SetWholeSlices(0); // as VolumeFileReader::makeReader: no leak on a short slice
     reader->Update();
     vtkSmartPointer<Data> out = reader->GetOutput();
     if (!capture.firstError().empty() || reader->GetErrorCode() != 0 || !out)

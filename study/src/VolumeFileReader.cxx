@@ -130,6 +130,10 @@ vtkSmartPointer<vtkAlgorithm> VolumeFileReader::makeReader() const {
     }
     auto reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
     reader->SetFileName(path_.c_str());
+    // A piece narrower than the image is read a row at a time, not as whole slices: VTK 9.1's
+    // whole-slice copy (vtkXMLStructuredDataReader::ReadSubExtent) loses its iterators, and with
+    // them the whole output volume, when a slice's data is short (checkVtkXmlFile's notes).
+    reader->SetWholeSlices(0);
     return reader;
 }
 

@@ -152,10 +152,22 @@ void checkCount(const XmlStartTag& tag, const std::string& what, double perItem,
                          "\", more than the file holds");
 }
 
-/// The extent and counts of the file's elements, checked against what the file can carry.
+/// True when `piece` lies within `whole` on every axis.
+bool extentWithin(const long long* piece, const long long* whole) {
+    for (int axis = 0; axis < 3; ++axis)
+        if (piece[2 * axis] < whole[2 * axis] || piece[2 * axis + 1] > whole[2 * axis + 1])
+            return false;
+    return true;
+}
+
+/// The extent and counts of the file's elements, checked against what the file can carry,
+/// and each image piece against the image's WholeExtent: VTK reads a piece outside it as a
+/// part of the image, copying from where the piece has no data.
 void checkAnnouncedSizes(const std::vector<ScannedXmlTag>& tags, const VtiLayout& l,
                          double& maxImagePoints, const std::string& name) {
     maxImagePoints = 0;
+    long long whole[6] = {};
+    bool haveWhole = false;
     for (const ScannedXmlTag& scanned : tags) {
         const XmlStartTag tag(scanned.text);
         if (scanned.name == "ImageData" || (scanned.name == "Piece" && tag.has("Extent"))) {
@@ -164,6 +176,11 @@ void checkAnnouncedSizes(const std::vector<ScannedXmlTag>& tags, const VtiLayout
             if (!(extent >> e[0] >> e[1] >> e[2] >> e[3] >> e[4] >> e[5]))
                 throw InputError(name + " has no " +
                                  (scanned.name == "Piece" ? "Extent" : "WholeExtent"));
+            if (scanned.name == "ImageData") {
+                std::copy(e, e + 6, whole);
+                haveWhole = true;
+            } else if (haveWhole && !extentWithin(e, whole))
+                throw InputError(name + " has a piece outside its image's WholeExtent");
             const auto side = [&](int axis) { // in double: no overflow on any extent
                 return std::max(double(e[2 * axis + 1]) - double(e[2 * axis]) + 1.0, 0.0);
             };

@@ -12,9 +12,11 @@ namespace wvc {
 /// Throws InputError ("NAME has ...") when the file announces more data than its bytes can
 /// carry: an image extent, a Piece's point or cell count, or a compressed array's block
 /// header that needs more values than the file, uncompressed or expanded by its codec's
-/// largest ratio, can hold; or when a block header announces more compressed bytes than the
-/// file holds. The file is read as VTK reads it (see XmlStartTag), every array of it, in
-/// bounded memory.
+/// largest ratio, can hold; when a block header announces more compressed bytes than the
+/// file holds; or when an image's Piece lies outside its WholeExtent. The file is read as VTK
+/// reads it (see XmlStartTag), every array of it, in bounded memory. (A piece within the
+/// image but narrower than it is left to VTK: the readers read such pieces a row at a time,
+/// since VTK 9.1's whole-slice copy loses the output volume when a slice's data is short.)
 void checkVtkXmlFile(const std::string& path, const std::string& name);
 
 } // namespace wvc

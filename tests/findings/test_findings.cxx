@@ -153,6 +153,15 @@ TEST(FindingsFile, RefusesBadFilesWithOneSentence) {
         {"id":1,"type":"polyp","position_mm":[0,0,0],"segment":"rectum"}]})")
                   .find("used twice"),
               std::string::npos);
+    // Whole numbers that would not fit an int, or would overflow the next id, are refused.
+    for (const char* id : {"2147483647", "-9223372036854775808", "18446744073709551615"})
+        EXPECT_NE(refused(head + R"({"id":)" + id +
+                          R"(,"type":"polyp","position_mm":[0,0,0],"segment":"rectum"}]})")
+                      .find("\"id\" must be a whole number"),
+                  std::string::npos)
+            << id;
+    EXPECT_NE(refused(head + R"(],"next_id":4294967297})").find("\"next_id\" must be a whole"),
+              std::string::npos);
 }
 
 TEST(FindingsStore, AddRemoveUpdateUndoRedoAreWrittenAtOnce) {
@@ -268,8 +277,9 @@ TEST(FindingsStore, KillNineDuringEditingKeepsEveryFindingButTheEditInFlight) {
         std::set<int> present;
         for (const Finding& f : reopened.findings()) {
             present.insert(f.id);
-            if (confirmed.count(f.id) && f.id % 3 == 0)
+            if (confirmed.count(f.id) && f.id % 3 == 0) {
                 EXPECT_EQ(f.note, "edited") << "finding " << f.id;
+            }
         }
         for (int id : confirmed)
             EXPECT_TRUE(present.count(id)) << "finding " << id << " lost in round " << round;

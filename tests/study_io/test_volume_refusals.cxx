@@ -21,7 +21,9 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -354,4 +356,53 @@ TEST(Refusals, CompressedVtiHeadersSpelledAsVtkStillReadsThem) {
         variant("/entity.vti", "<VTKFile", "<!DOCTYPE VTKFile [ <!ENTITY h \"UInt64\"> ]><VTKFile"),
         "has an XML document type declaration, which VTK files do not have");
     EXPECT_EQ(wvc::readCtVolume(dir + "/raw.vti").ct->GetNumberOfPoints(), 16 * 16 * 8);
+}
+
+/// `ct` (nx x ny x nz, Int16) as an ASCII VTI in two pieces that split its rows at x = nx / 2,
+/// as VTK's extent translator splits the longest axis; `shortRow` drops the last row of values
+/// of the first piece.
+std::string twoPieceVti(vtkImageData* ct, bool shortRow = false) {
+    int n[3];
+    ct->GetDimensions(n);
+    std::ostringstream vti;
+    vti << "<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        << "<ImageData WholeExtent=\"0 " << n[0] - 1 << " 0 " << n[1] - 1 << " 0 " << n[2] - 1
+        << "\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n";
+    vtkDataArray* values = ct->GetPointData()->GetScalars();
+    for (const auto& [x0, x1] : {std::pair{0, n[0] / 2 - 1}, std::pair{n[0] / 2, n[0] - 1}}) {
+        vti << "<Piece Extent=\"" << x0 << " " << x1 << " 0 " << n[1] - 1 << " 0 " << n[2] - 1
+            << "\"><PointData Scalars=\"s\"><DataArray type=\"Int16\" Name=\"s\" "
+            << "format=\"ascii\">\n";
+        const int rows = n[1] * n[2] - (shortRow && x0 == 0 ? 1 : 0);
+        for (int row = 0; row < rows; ++row, vti << "\n")
+            for (int x = x0; x <= x1; ++x)
+                vti << values->GetTuple1(vtkIdType(row) * n[0] + x) << " ";
+        vti << "</DataArray></PointData><CellData></CellData></Piece>\n";
+    }
+    vti << "</ImageData>\n</VTKFile>\n";
+    return vti.str();
+}
+
+TEST(Refusals, VtiPiecesOutsideTheImageOrCutShort) {
+    // A VTI in pieces that split the rows reads back voxel for voxel. VTK 9.1 read such pieces
+    // as whole slices and lost the output volume when a slice's data was short
+    // (fuzz_volume_files found it; the ASan pass checks that nothing leaks now). A piece
+    // outside the image's WholeExtent is refused by name.
+    const std::string dir = wvc::test::scratchDir("vti-pieces");
+    vtkSmartPointer<vtkImageData> ct = patternImage(48, 24, 12, VTK_SHORT, kOrigin, kSpacing);
+    std::ofstream(dir + "/pieces.vti") << twoPieceVti(ct);
+    const wvc::LoadedVolume read = wvc::readCtVolume(dir + "/pieces.vti");
+    ASSERT_EQ(read.ct->GetNumberOfPoints(), ct->GetNumberOfPoints());
+    vtkDataArray* original = ct->GetPointData()->GetScalars();
+    vtkDataArray* back = read.ct->GetPointData()->GetScalars();
+    int differing = 0;
+    for (vtkIdType i = 0; i < ct->GetNumberOfPoints(); ++i)
+        differing += original->GetTuple1(i) != back->GetTuple1(i) ? 1 : 0;
+    EXPECT_EQ(differing, 0);
+    std::ofstream(dir + "/short-piece.vti") << twoPieceVti(ct, true);
+    expectRefused(dir + "/short-piece.vti", "cannot read VTK image");
+    std::string outside = twoPieceVti(ct);
+    outside.replace(outside.find("<Piece Extent=\"0 23"), 19, "<Piece Extent=\"-4 19");
+    std::ofstream(dir + "/outside.vti") << outside;
+    expectRefused(dir + "/outside.vti", "has a piece outside its image's WholeExtent");
 }
