@@ -164,7 +164,7 @@ WallSmoothingKernel wallSmoothingKernel(WallSmoothingPreset preset) {
     case WallSmoothingPreset::Standard:
         break;
     }
-    return {0.9, 1.3, 2.3, 1};
+    return {0.9, 1.3, 1.8, 1};
 }
 
 double WallSmoothingKernel::sigmaAlong(double spacingMm, bool alongZ) const {

@@ -33,8 +33,12 @@ std::optional<WallSmoothingPreset> parseWallSmoothingPreset(const std::string& n
 /// slices get the z smoothing that removes their terraces, thin ones less). It keeps the
 /// partial-volume values that place the wall between voxels (an edge-stopping filter such as a
 /// bilateral one pushes them to either side and the wall snaps to the voxel grid in steps).
-/// On coarse grids (voxels over about 1.4 mm, slices over about 2.5 mm) a sigma in voxels
-/// would blur away folds, so it is capped in millimetres, in-plane and along z.
+/// On coarse grids (voxels over about 1.4 mm, slices over 2 mm for the default) a sigma in
+/// voxels would blur away folds and small polyps, so it is capped in millimetres, in-plane and
+/// along z. The default's z cap is its sigma on a 2 mm grid: a thicker-slice scan is smoothed
+/// no more along z than a 2 mm one, because its own slice profile has blurred it along z
+/// already (the 2.5 mm phantom of five seeds, against a cap of 2.3 mm: the least contrast a
+/// 6-10 mm polyp kept rose from 0.76 to 0.79 of the reference's, the PSNR gain by 0.7-1 dB).
 struct WallSmoothingKernel {
     double sigmaVoxels = 0; ///< 0: the preset is Off
     double maxSigmaMm = 0;  ///< cap along x and y
