@@ -3,8 +3,9 @@
 # system libraries it needs. Each registers two ctests: NAME (RUNS inputs, a few seconds of
 # fuzzing from its checked-in seed corpus into an emptied scratch corpus, with a fixed seed
 # and a fixed count, not a time, and without ASLR, so that a run repeats exactly on any
-# machine under any load: exploring is scripts/fuzz.sh's job) and, when tests/fuzz/regressions/NAME holds
-# inputs, NAME_regressions (each input once: every crash a fuzzer found stays fixed).
+# machine under any load: exploring is scripts/fuzz.sh's job) and, when
+# tests/fuzz/regressions/NAME holds inputs, NAME_regressions (each input once: every crash a
+# fuzzer found stays fixed).
 # build/fuzzers.txt lists them for scripts/fuzz.sh. Not built in sanitizer builds (they are
 # instrumented already) or where clang++ cannot link libFuzzer.
 find_program(WVC_CLANGXX NAMES clang++-14 clang++)

@@ -71,6 +71,30 @@ void truncateFile(const std::string& path, double keep) {
         .write(bytes.data(), std::streamsize(bytes.size() * keep));
 }
 
+/// `ct` (nx x ny x nz, Int16) as an ASCII VTI in two pieces that split its rows at x = nx / 2;
+/// `shortRow` drops the last row of values of the first piece.
+std::string twoPieceVti(vtkImageData* ct, bool shortRow = false) {
+    int n[3];
+    ct->GetDimensions(n);
+    std::ostringstream vti;
+    vti << "<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        << "<ImageData WholeExtent=\"0 " << n[0] - 1 << " 0 " << n[1] - 1 << " 0 " << n[2] - 1
+        << "\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n";
+    vtkDataArray* values = ct->GetPointData()->GetScalars();
+    for (const auto& [x0, x1] : {std::pair{0, n[0] / 2 - 1}, std::pair{n[0] / 2, n[0] - 1}}) {
+        vti << "<Piece Extent=\"" << x0 << " " << x1 << " 0 " << n[1] - 1 << " 0 " << n[2] - 1
+            << "\"><PointData Scalars=\"s\"><DataArray type=\"Int16\" Name=\"s\" "
+            << "format=\"ascii\">\n";
+        const int rows = n[1] * n[2] - (shortRow && x0 == 0 ? 1 : 0);
+        for (int row = 0; row < rows; ++row, vti << "\n")
+            for (int x = x0; x <= x1; ++x)
+                vti << values->GetTuple1(vtkIdType(row) * n[0] + x) << " ";
+        vti << "</DataArray></PointData><CellData></CellData></Piece>\n";
+    }
+    vti << "</ImageData>\n</VTKFile>\n";
+    return vti.str();
+}
+
 const double kOrigin[3] = {0, 0, 0};
 const double kSpacing[3] = {1, 1, 1};
 
@@ -356,31 +380,6 @@ TEST(Refusals, CompressedVtiHeadersSpelledAsVtkStillReadsThem) {
         variant("/entity.vti", "<VTKFile", "<!DOCTYPE VTKFile [ <!ENTITY h \"UInt64\"> ]><VTKFile"),
         "has an XML document type declaration, which VTK files do not have");
     EXPECT_EQ(wvc::readCtVolume(dir + "/raw.vti").ct->GetNumberOfPoints(), 16 * 16 * 8);
-}
-
-/// `ct` (nx x ny x nz, Int16) as an ASCII VTI in two pieces that split its rows at x = nx / 2,
-/// as VTK's extent translator splits the longest axis; `shortRow` drops the last row of values
-/// of the first piece.
-std::string twoPieceVti(vtkImageData* ct, bool shortRow = false) {
-    int n[3];
-    ct->GetDimensions(n);
-    std::ostringstream vti;
-    vti << "<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        << "<ImageData WholeExtent=\"0 " << n[0] - 1 << " 0 " << n[1] - 1 << " 0 " << n[2] - 1
-        << "\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n";
-    vtkDataArray* values = ct->GetPointData()->GetScalars();
-    for (const auto& [x0, x1] : {std::pair{0, n[0] / 2 - 1}, std::pair{n[0] / 2, n[0] - 1}}) {
-        vti << "<Piece Extent=\"" << x0 << " " << x1 << " 0 " << n[1] - 1 << " 0 " << n[2] - 1
-            << "\"><PointData Scalars=\"s\"><DataArray type=\"Int16\" Name=\"s\" "
-            << "format=\"ascii\">\n";
-        const int rows = n[1] * n[2] - (shortRow && x0 == 0 ? 1 : 0);
-        for (int row = 0; row < rows; ++row, vti << "\n")
-            for (int x = x0; x <= x1; ++x)
-                vti << values->GetTuple1(vtkIdType(row) * n[0] + x) << " ";
-        vti << "</DataArray></PointData><CellData></CellData></Piece>\n";
-    }
-    vti << "</ImageData>\n</VTKFile>\n";
-    return vti.str();
 }
 
 TEST(Refusals, VtiPiecesOutsideTheImageOrCutShort) {

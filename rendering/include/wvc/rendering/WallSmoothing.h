@@ -29,8 +29,9 @@ const char* wallSmoothingPresetTitle(WallSmoothingPreset preset);
 std::optional<WallSmoothingPreset> parseWallSmoothingPreset(const std::string& name);
 
 /// @brief A preset's filter: a separable Gaussian whose sigma is given in voxels of each axis,
-/// so that in millimetres it follows the grid: along z it is matched to the slice spacing (thick
-/// slices get the z smoothing that removes their terraces, thin ones less). It keeps the
+/// so that in millimetres it follows the grid: along z it is matched to the slice spacing
+/// (thicker slices get the z smoothing that removes their terraces, thin ones less, up to the
+/// cap below). It keeps the
 /// partial-volume values that place the wall between voxels (an edge-stopping filter such as a
 /// bilateral one pushes them to either side and the wall snaps to the voxel grid in steps).
 /// On coarse grids (voxels over about 1.4 mm, slices over 2 mm for the default) a sigma in
